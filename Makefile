@@ -1,0 +1,29 @@
+# `make run` and `make test` each build .venv on first use, then run.
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+OUT    ?= results
+
+.PHONY: run test bench clean
+
+$(VENV)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[test]'
+	# rosco ships libdiscon.so and the IEA-15-240-RWT OpenFAST model; its declared
+	# dependencies (WISDEM, 124 packages) are not needed, so it is installed alone.
+	$(PY) -m pip install --quiet --no-deps rosco==2.10.6
+	touch $@
+
+run: $(VENV)/.installed
+	$(VENV)/bin/fowtsim steady --out $(OUT)/steady
+
+test: $(VENV)/.installed
+	$(VENV)/bin/lint-imports
+	$(PY) -m pytest -q
+
+bench: $(VENV)/.installed
+	$(PY) benchmarks/bench_bemt.py
+
+clean:
+	rm -rf $(VENV) $(OUT)

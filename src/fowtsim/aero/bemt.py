@@ -1,0 +1,433 @@
+"""Compiled blade-element momentum solver for the sectors of one radial station
+(paper Eqs. 3-8).
+
+Formulation
+-----------
+The BEM equations of a sector are solved as one residual in the inflow angle phi
+(Ning, 2014, "A simple solution method for the blade element momentum equations with
+guaranteed convergence"), not by fixed-point iteration on a and a': for a bracket with
+a sign change a root always exists and Brent's method finds it. Given phi,
+
+* Eq. (4): alpha = phi - theta, theta = twist + pitch;
+* Eqs. (7)-(8): Cn = Cl cos(phi) + Cd sin(phi), Ct = Cl sin(phi) - Cd cos(phi);
+* Prandtl tip and hub losses F = F_tip F_hub;
+* momentum: a = k / (1 + k), k = sigma' Cn / (4 F sin^2 phi), and for a > 0.4 the
+  modified Glauert correction in Buhl's form (continuous in value and slope at a = 0.4);
+  a' = k' / (1 - k'), k' = sigma' Ct / (4 F sin phi cos phi);
+* Eq. (3) as the residual: sin(phi) / (1 - a) - Vx / Vy * cos(phi) / (1 + a') = 0,
+  with Vx = V_in - V_a the axial and Vy = Omega r + V_t the tangential inflow of Eq. (3).
+
+Zero axial inflow, zero rotation, reversed flow and the propeller-brake state take the
+special branches of Ning's method, so every input gives finite loads.
+
+Convergence. The paper converges a and a' to 1e-6. Brent brackets phi to ``PHI_TOL`` =
+1e-10 rad (or the residual to 1e-12). The warm secant iteration stops when its step
+falls below ``SECANT_STEP_TOL`` = 1e-6 rad: the secant method converges superlinearly,
+so the point that step reaches is within about 1e-9 rad of the root; with da/dphi of
+O(10), a and a' are then within about 1e-8 (the tests check 1e-6 against a cold solve).
+
+Warm start. The previous root, moved by the change of the inflow at frozen induction
+(phi = atan2(Vx (1 - a), Vy (1 + a')) with the previous a, a'), starts a Newton step on
+the residual slope stored at the previous root, followed by secant steps, all inside the
+quadrant of the previous root. All sectors of a station iterate in lock-step so the
+processor overlaps their independent evaluations. About three residual evaluations per
+sector in a time loop; a sector that does not converge so is solved cold.
+
+Station constants. Each station is described by ``c_tip = B (R_tip - r) / (2 r)`` and
+``c_hub = B (r - R_hub) / (2 R_hub)``, the Prandtl exponents times |sin(phi)|; ``inf``
+switches that loss off.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from fowtsim._numerics import njit, uniform_lookup
+
+PHI_TOL = 1e-10
+SECANT_STEP_TOL = 1e-6
+RESIDUAL_TOL = 1e-12
+_ACCEPT_RESIDUAL = 1e-7
+_MAX_SECANT = 8
+_MAX_WARM_STEP = 0.2
+_SMALL_VELOCITY = 1e-6
+_EPS_PHI = 1e-6
+_N_SCAN = 10
+_MAX_BRENT = 100
+_HALF_PI = 0.5 * math.pi
+_LOSS_CUTOFF = 30.0  # exp(-30) ~ 1e-13: F = 1 to round-off beyond this exponent
+
+# outputs of the sector solve, in this order
+OUT_PHI, OUT_ALPHA, OUT_A, OUT_AP, OUT_W, OUT_CN, OUT_CT, OUT_F = range(8)
+N_OUT = 8
+
+# columns of the per-station scratch array
+_W_PHI, _W_RES, _W_SLOPE, _W_STATUS = range(4)
+N_WORK = 4
+
+
+def station_loss_constants(n_blades: float, r: float, hub_radius: float, tip_radius: float,
+                           tip_loss: bool = True, hub_loss: bool = True) -> tuple[float, float]:
+    """(c_tip, c_hub) of a station at distance ``r`` from the apex (``inf`` = no loss)."""
+    c_tip = 0.5 * n_blades * (tip_radius - r) / r if tip_loss else math.inf
+    c_hub = 0.5 * n_blades * (r - hub_radius) / hub_radius if hub_loss and hub_radius > 0 else math.inf
+    return c_tip, c_hub
+
+
+@njit
+def _loss_factor(c_tip, c_hub, abs_sin_phi):
+    f_total = 1.0
+    f = c_tip / abs_sin_phi
+    if f < _LOSS_CUTOFF:
+        f_total = 2.0 / math.pi * math.acos(math.exp(-f))
+    f = c_hub / abs_sin_phi
+    if f < _LOSS_CUTOFF:
+        f_total *= 2.0 / math.pi * math.acos(math.exp(-f))
+    return max(f_total, 1e-12)
+
+
+@njit
+def _evaluate(phi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row, alpha0,
+              inv_dalpha):
+    """Residual of Eq. (3) at ``phi`` with the induction, coefficients and loss factor.
+
+    Returns (residual, a, a', cn, ct, F, alpha, u, v); u, v are the axial and tangential
+    induced velocities, the only induction defined when Vx or Vy is zero.
+    """
+    sphi = math.sin(phi)
+    cphi = math.cos(phi)
+    alpha = phi - theta
+    if alpha > math.pi:
+        alpha -= 2.0 * math.pi
+    elif alpha < -math.pi:
+        alpha += 2.0 * math.pi
+    cl = uniform_lookup(cl_table, row, alpha0, inv_dalpha, alpha)
+    cd = uniform_lookup(cd_table, row, alpha0, inv_dalpha, alpha)
+    cn = cl * cphi + cd * sphi
+    ct = cl * sphi - cd * cphi
+    F = _loss_factor(c_tip, c_hub, abs(sphi))
+    k = sigma_p * cn / (4.0 * F * sphi * sphi)
+    kp = sigma_p * ct / (4.0 * F * sphi * cphi)
+
+    if abs(vx) < _SMALL_VELOCITY:
+        # no axial inflow (hover-like): only the axial induced velocity is defined
+        sgn = 1.0 if phi >= 0.0 else -1.0
+        u = sgn * kp * cn / ct * vy if ct != 0.0 else 0.0
+        res = sphi * sphi + sgn * cn * sigma_p / (4.0 * F)
+        return res, 0.0, 0.0, cn, ct, F, alpha, u, 0.0
+    if abs(vy) < _SMALL_VELOCITY:
+        # no rotation (parked rotor): only the tangential induced velocity is defined
+        v = k * ct / cn * abs(vx) if cn != 0.0 else 0.0
+        sgn = 1.0 if vx >= 0.0 else -1.0
+        res = sgn * 4.0 * F * sphi * cphi - ct * sigma_p
+        return res, 0.0, 0.0, cn, ct, F, alpha, 0.0, v
+
+    if phi < 0.0:
+        k = -k
+    if abs(k + 1.0) < 1e-6:
+        return 1.0, 0.0, 0.0, cn, ct, F, alpha, 0.0, 0.0
+    if vx < 0.0:
+        kp = -kp
+    if abs(kp - 1.0) < 1e-6:
+        return 1.0, 0.0, 0.0, cn, ct, F, alpha, 0.0, 0.0
+    ap = kp / (1.0 - kp)
+    if k <= 2.0 / 3.0:
+        # momentum region, a <= 0.4: 1 / (1 - a) = 1 + k and 1 / (1 + a') = 1 - k'
+        a = k / (1.0 + k)
+        res = sphi * (1.0 + k) - vx / vy * cphi * (1.0 - kp)
+    else:
+        # Buhl's modified Glauert correction for a > 0.4
+        g1 = 2.0 * F * k - (10.0 / 9.0 - F)
+        g2 = 2.0 * F * k - F * (4.0 / 3.0 - F)
+        g3 = 2.0 * F * k - (25.0 / 9.0 - 2.0 * F)
+        if abs(g3) < 1e-6:
+            a = 1.0 - 1.0 / (2.0 * math.sqrt(g2))
+        else:
+            a = (g1 - math.sqrt(g2)) / g3
+        res = sphi / (1.0 - a) - vx / vy * cphi * (1.0 - kp)
+    return res, a, ap, cn, ct, F, alpha, a * vx, ap * vy
+
+
+@njit
+def _residual(phi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row, alpha0,
+              inv_dalpha):
+    return _evaluate(phi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
+                     alpha0, inv_dalpha)[0]
+
+
+@njit
+def _store(out, phi, vx, vy, a, ap, cn, ct, F, alpha, u, v):
+    ux = vx - u
+    uy = vy + v
+    out[OUT_PHI] = phi
+    out[OUT_ALPHA] = alpha
+    out[OUT_A] = a
+    out[OUT_AP] = ap
+    out[OUT_W] = math.sqrt(ux * ux + uy * uy)
+    out[OUT_CN] = cn
+    out[OUT_CT] = ct
+    out[OUT_F] = F
+
+
+@njit
+def _brent(xa, xb, fa, fb, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
+           alpha0, inv_dalpha):
+    """Brent's method on [xa, xb] with fa * fb <= 0. Returns (root, slope, n_evals)."""
+    xc, fc = xa, fa
+    d = xb - xa
+    e = d
+    slope = (fb - fa) / (xb - xa) if xb != xa else 0.0
+    n_eval = 0
+    for _ in range(_MAX_BRENT):
+        if (fb > 0.0) == (fc > 0.0):
+            xc, fc = xa, fa
+            d = xb - xa
+            e = d
+        if abs(fc) < abs(fb):
+            xa, xb, xc = xb, xc, xb
+            fa, fb, fc = fb, fc, fb
+        tol = 4.0e-16 * abs(xb) + 0.5 * PHI_TOL
+        m = 0.5 * (xc - xb)
+        if abs(m) <= tol or abs(fb) < RESIDUAL_TOL:
+            break
+        if abs(e) >= tol and abs(fa) > abs(fb):
+            # inverse quadratic interpolation, or secant when only two points are known
+            s = fb / fa
+            if xa == xc:
+                p = 2.0 * m * s
+                q = 1.0 - s
+            else:
+                q = fa / fc
+                t = fb / fc
+                p = s * (2.0 * m * q * (q - t) - (xb - xa) * (t - 1.0))
+                q = (q - 1.0) * (t - 1.0) * (s - 1.0)
+            if p > 0.0:
+                q = -q
+            else:
+                p = -p
+            if 2.0 * p < min(3.0 * m * q - abs(tol * q), abs(e * q)):
+                e = d
+                d = p / q
+            else:
+                d = m
+                e = m
+        else:
+            d = m
+            e = m
+        xa, fa = xb, fb
+        if abs(d) > tol:
+            xb += d
+        else:
+            xb += tol if m > 0.0 else -tol
+        fb = _residual(xb, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
+                       alpha0, inv_dalpha)
+        n_eval += 1
+        if xb != xa:
+            slope = (fb - fa) / (xb - xa)
+    return xb, slope, n_eval
+
+
+@njit
+def _quadrant(q):
+    """Bounds of the four inflow-angle quadrants searched by the cold start."""
+    if q == 1:
+        return _EPS_PHI, _HALF_PI
+    if q == 2:
+        return -_HALF_PI, -_EPS_PHI
+    if q == 3:
+        return _HALF_PI, math.pi - _EPS_PHI
+    return -math.pi + _EPS_PHI, -_HALF_PI
+
+
+@njit
+def _quadrant_of(phi):
+    if phi > 0.0:
+        return (_EPS_PHI, _HALF_PI) if phi <= _HALF_PI else (_HALF_PI, math.pi - _EPS_PHI)
+    return (-_HALF_PI, -_EPS_PHI) if phi >= -_HALF_PI else (-math.pi + _EPS_PHI, -_HALF_PI)
+
+
+@njit
+def _quadrant_order(vx, vy, theta):
+    """Order in which to search the quadrants, most likely root first (Ning, 2021)."""
+    vx0 = abs(vx) < _SMALL_VELOCITY
+    vy0 = abs(vy) < _SMALL_VELOCITY
+    if vx0 and vy0:
+        return 0, 0, 0, 0, False
+    if vx0:
+        if vy > 0.0:
+            return (1, 2, 0, 0, False) if theta > 0.0 else (2, 1, 0, 0, False)
+        return (3, 4, 0, 0, False) if theta > 0.0 else (4, 3, 0, 0, False)
+    if vy0:
+        if abs(theta) < _HALF_PI:
+            return (1, 3, 0, 0, True) if vx > 0.0 else (2, 4, 0, 0, True)
+        return (3, 1, 0, 0, True) if vx > 0.0 else (4, 2, 0, 0, True)
+    if vx > 0.0 and vy > 0.0:
+        return 1, 2, 3, 4, False
+    if vx < 0.0 and vy > 0.0:
+        return 2, 1, 4, 3, False
+    if vx > 0.0:
+        return 3, 4, 1, 2, False
+    return 4, 3, 2, 1, False
+
+
+@njit
+def solve_sector_cold(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row, alpha0,
+                      inv_dalpha, out):
+    """Solve one sector from scratch: bracket search over the quadrants, then Brent.
+
+    Writes phi, alpha, a, a', W, Cn, Ct, F into ``out`` (zeros, F = 1, when Vx = Vy = 0:
+    no relative flow, no load) and returns (slope of the residual at the root, number of
+    residual evaluations).
+    """
+    q1, q2, q3, q4, from90 = _quadrant_order(vx, vy, theta)
+    n_eval = 0
+    for q in (q1, q2, q3, q4):
+        if q == 0:
+            break
+        lo, hi = _quadrant(q)
+        # scan away from the +-90 deg edge for q2/q4 (towards it when Vy = 0)
+        backward = (q == 1) if from90 else (q == 2 or q == 4)
+        x0 = hi if backward else lo
+        step = (lo - hi) / _N_SCAN if backward else (hi - lo) / _N_SCAN
+        f0 = _residual(x0, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
+                       alpha0, inv_dalpha)
+        n_eval += 1
+        for _ in range(_N_SCAN):
+            x1 = x0 + step
+            f1 = _residual(x1, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
+                           alpha0, inv_dalpha)
+            n_eval += 1
+            if (f0 > 0.0) != (f1 > 0.0) or f1 == 0.0:
+                phi, slope, nb = _brent(x0, x1, f0, f1, vx, vy, theta, sigma_p, c_tip, c_hub,
+                                        cl_table, cd_table, row, alpha0, inv_dalpha)
+                res, a, ap, cn, ct, F, alpha, u, v = _evaluate(
+                    phi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
+                    alpha0, inv_dalpha)
+                _store(out, phi, vx, vy, a, ap, cn, ct, F, alpha, u, v)
+                return slope, n_eval + nb + 1
+            x0, f0 = x1, f1
+    for k in range(N_OUT):
+        out[k] = 0.0
+    out[OUT_F] = 1.0
+    return 0.0, n_eval
+
+
+@njit
+def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row, alpha0,
+                  inv_dalpha, phi_state, slope_state, warm, out, work):
+    """Solve all sectors of one radial station (same r, chord, theta; own inflow).
+
+    Parameters
+    ----------
+    vx, vy : (n,) float
+        Axial (normal to the coned rotor surface, downwind positive) and tangential
+        (against the blade motion: Omega r cos(cone) in still air) inflow [m/s].
+    theta : float
+        Local pitch, twist + blade pitch [rad].
+    sigma_p : float
+        Local solidity B c / (2 pi r) [-].
+    c_tip, c_hub : float
+        Loss constants of the station (:func:`station_loss_constants`).
+    cl_table, cd_table, row, alpha0, inv_dalpha
+        Polar table (:class:`fowtsim.aero.polars.PolarTable`) and this station's row.
+    phi_state, slope_state : (n,) float
+        Previous roots and residual slopes; updated in place.
+    warm : bool
+        Start from ``phi_state`` and the previous ``out`` (a, a') instead of searching.
+    out : (n, N_OUT) float
+        Previous solution on entry (used when warm), the new one on exit.
+    work : (n, N_WORK) float
+        Scratch space.
+
+    Returns
+    -------
+    int : the number of residual evaluations.
+    """
+    n = vx.shape[0]
+    n_eval = 0
+    for j in range(n):
+        work[j, _W_STATUS] = -1.0
+    if warm:
+        for j in range(n):
+            phi0 = phi_state[j]
+            s0 = slope_state[j]
+            lo, hi = _quadrant_of(phi0)
+            if not (lo <= phi0 <= hi) or s0 == 0.0 or not math.isfinite(s0):
+                continue
+            pred = math.atan2(vx[j] * (1.0 - out[j, OUT_A]), vy[j] * (1.0 + out[j, OUT_AP]))
+            if lo < pred < hi:
+                phi0 = pred
+            work[j, _W_PHI] = phi0
+            work[j, _W_RES] = _residual(phi0, vx[j], vy[j], theta, sigma_p, c_tip, c_hub,
+                                        cl_table, cd_table, row, alpha0, inv_dalpha)
+            work[j, _W_SLOPE] = s0
+            work[j, _W_STATUS] = 0.0
+            n_eval += 1
+        for _ in range(_MAX_SECANT):
+            pending = 0
+            for j in range(n):
+                if work[j, _W_STATUS] != 0.0:
+                    continue
+                phi0 = work[j, _W_PHI]
+                f0 = work[j, _W_RES]
+                step = -f0 / work[j, _W_SLOPE]
+                lo, hi = _quadrant_of(phi0)
+                phi1 = phi0 + step
+                if abs(step) > _MAX_WARM_STEP or phi1 <= lo or phi1 >= hi:
+                    work[j, _W_STATUS] = -1.0
+                    continue
+                res, a, ap, cn, ct, F, alpha, u, v = _evaluate(
+                    phi1, vx[j], vy[j], theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
+                    alpha0, inv_dalpha)
+                n_eval += 1
+                if res == f0:
+                    work[j, _W_STATUS] = -1.0
+                    continue
+                slope = (res - f0) / step
+                if abs(step) < SECANT_STEP_TOL or abs(res) < RESIDUAL_TOL:
+                    if abs(res) > _ACCEPT_RESIDUAL:
+                        work[j, _W_STATUS] = -1.0
+                        continue
+                    _store(out[j], phi1, vx[j], vy[j], a, ap, cn, ct, F, alpha, u, v)
+                    phi_state[j] = phi1
+                    slope_state[j] = slope
+                    work[j, _W_STATUS] = 1.0
+                    continue
+                work[j, _W_PHI] = phi1
+                work[j, _W_RES] = res
+                work[j, _W_SLOPE] = slope
+                pending += 1
+            if pending == 0:
+                break
+    for j in range(n):
+        if work[j, _W_STATUS] == 1.0:
+            continue
+        slope, ne = solve_sector_cold(vx[j], vy[j], theta, sigma_p, c_tip, c_hub, cl_table,
+                                      cd_table, row, alpha0, inv_dalpha, out[j])
+        if out[j, OUT_W] > 0.0:
+            phi_state[j] = out[j, OUT_PHI]
+            slope_state[j] = slope
+        n_eval += ne
+    return n_eval
+
+
+def solve_sectors(vx, vy, theta: float, sigma_p: float, c_tip: float, c_hub: float, table,
+                  row: int = 0, phi_state=None, slope_state=None, previous=None,
+                  warm: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+    """Python entry to :func:`solve_station` for tests and exploration (not for loops).
+
+    Returns (out (n, N_OUT), phi_state, slope_state, n_evals).
+    """
+    vx = np.atleast_1d(np.asarray(vx, float)).copy()
+    vy = np.broadcast_to(np.asarray(vy, float), vx.shape).copy()
+    n = vx.size
+    phi_state = np.zeros(n) if phi_state is None else np.array(phi_state, float)
+    slope_state = np.zeros(n) if slope_state is None else np.array(slope_state, float)
+    out = np.zeros((n, N_OUT)) if previous is None else np.array(previous, float)
+    work = np.zeros((n, N_WORK))
+    n_eval = solve_station(vx, vy, float(theta), float(sigma_p), float(c_tip), float(c_hub),
+                           table.cl, table.cd, int(row), table.alpha0, table.inv_dalpha,
+                           phi_state, slope_state, warm, out, work)
+    return out, phi_state, slope_state, n_eval

@@ -1,0 +1,242 @@
+"""Readers for the OpenFAST input files fowtsim needs.
+
+The OpenFAST text formats put one value per line as ``VALUE  KEY  - description``;
+tables follow a header of column names and units. Only what the turbine model needs
+is read: ElastoDyn (geometry, masses, inertias), the ElastoDyn blade file (mass
+distribution), AeroDyn15 (blade and polar files), the AirfoilInfo polar files,
+ServoDyn (generator efficiency, DISCON file) and ROSCO's DISCON.IN (rated values and
+limits).
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from fowtsim.io.errors import InputFileError, require_file
+from fowtsim.model.rotor import Airfoil, Blade, Rotor
+from fowtsim.model.turbine import Drivetrain, OperatingLimits, Turbine
+
+_KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\(\d+\))?$")
+
+
+class KeyValueFile:
+    """The ``VALUE KEY`` lines of an OpenFAST-style input file, with careful look-ups."""
+
+    def __init__(self, path: str | Path, what: str):
+        self.path = require_file(path, what)
+        self.lines = self.path.read_text(errors="replace").splitlines()
+        self.values: dict[str, str] = {}
+        self.line_of: dict[str, int] = {}
+        for i, line in enumerate(self.lines):
+            tokens = _split(line)
+            # ROSCO's DISCON.IN writes "VALUE ! KEY - description"
+            if len(tokens) >= 3 and tokens[1] == "!":
+                del tokens[1]
+            if len(tokens) >= 2 and _KEY.match(tokens[1]) and tokens[1] not in self.values:
+                self.values[tokens[1]] = tokens[0]
+                self.line_of[tokens[1]] = i
+
+    def _raw(self, key: str) -> str:
+        try:
+            return self.values[key]
+        except KeyError:
+            raise InputFileError(self.path, "required key is missing", key) from None
+
+    def str(self, key: str) -> str:
+        return self._raw(key).strip('"').strip("'")
+
+    def float(self, key: str, default: float | None = None) -> float:
+        if default is not None and (key not in self.values or _is_default(self.values[key])):
+            return default
+        raw = self._raw(key)
+        try:
+            return float(raw.replace("D", "E").replace("d", "e"))
+        except ValueError:
+            raise InputFileError(self.path, f"expected a number, got {raw!r}", key) from None
+
+    def int(self, key: str) -> int:
+        value = self.float(key)
+        if value != int(value):
+            raise InputFileError(self.path, f"expected an integer, got {value}", key)
+        return int(value)
+
+    def path_of(self, key: str) -> Path:
+        """A file name given under ``key``, resolved relative to this file."""
+        return (self.path.parent / self.str(key)).resolve()
+
+    def table_after(self, key: str, n_rows: int, header_lines: int, n_cols: int) -> np.ndarray:
+        """The ``n_rows`` numeric rows starting ``header_lines`` after ``key``.
+
+        Comment lines (``!``) and blank lines are skipped. Every row must hold at least
+        ``n_cols`` numbers; the result has as many columns as the narrowest row.
+        """
+        start = self.line_of.get(key)
+        if start is None:
+            raise InputFileError(self.path, "required key is missing", key)
+        rows: list[list[float]] = []
+        i = start + 1 + header_lines
+        while len(rows) < n_rows and i < len(self.lines):
+            tokens = _split(self.lines[i])
+            i += 1
+            if not tokens or tokens[0].startswith("!"):
+                continue
+            try:
+                rows.append([float(t) for t in tokens if not t.startswith("!")])
+            except ValueError:
+                break
+        if len(rows) < n_rows or any(len(r) < n_cols for r in rows):
+            raise InputFileError(
+                self.path, f"table expected {n_rows} rows of {n_cols} numbers, found {len(rows)}", key
+            )
+        width = min(len(r) for r in rows)
+        return np.array([r[:width] for r in rows])
+
+
+def _split(line: str) -> list[str]:
+    return line.replace(",", " ").split()
+
+
+def _is_default(raw: str) -> bool:
+    return raw.strip('"').lower() == "default"
+
+
+def read_airfoil_polar(path: str | Path, name: str | None = None) -> Airfoil:
+    """First table of an AirfoilInfo (AeroDyn15) polar file.
+
+    Only the first table is read: the IEA-15-240-RWT files hold one Reynolds number.
+    """
+    f = KeyValueFile(path, "airfoil polar file")
+    n_alpha = f.int("NumAlf")
+    if n_alpha < 2:
+        raise InputFileError(f.path, f"a polar needs at least 2 points, NumAlf is {n_alpha}", "NumAlf")
+    table = f.table_after("NumAlf", n_alpha, 0, 3)
+    cm = table[:, 3] if table.shape[1] >= 4 else None
+    reynolds = f.float("Re", default=float("nan"))
+    try:
+        return Airfoil(
+            name=name or f.path.stem,
+            alpha_deg=table[:, 0],
+            cl=table[:, 1],
+            cd=table[:, 2],
+            cm=cm,
+            reynolds=None if np.isnan(reynolds) else reynolds * 1e6,
+        )
+    except ValueError as exc:
+        raise InputFileError(f.path, str(exc)) from None
+
+
+def read_aerodyn_blade(path: str | Path) -> np.ndarray:
+    """AeroDyn15 blade table: columns BlSpn, BlCrvAC, BlSwpAC, BlCrvAng, BlTwist, BlChord, BlAFID."""
+    f = KeyValueFile(path, "AeroDyn blade file")
+    n = f.int("NumBlNds")
+    return f.table_after("NumBlNds", n, 2, 7)
+
+
+def read_elastodyn_blade_mass(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
+    """Blade fraction and mass per length [kg/m] from an ElastoDyn blade file."""
+    f = KeyValueFile(path, "ElastoDyn blade file")
+    n = f.int("NBlInpSt")
+    # the distributed-properties table follows the AdjEdSt line and a section separator
+    table = f.table_after("AdjEdSt", n, 3, 3)
+    return table[:, 0], table[:, 2] * f.float("AdjBlMs", default=1.0)
+
+
+def _afnames(f: KeyValueFile) -> list[Path]:
+    n = f.int("NumAFfiles")
+    start = f.line_of["AFNames"]
+    names = []
+    for line in f.lines[start : start + n]:
+        tokens = line.split()
+        if not tokens:
+            break
+        names.append((f.path.parent / tokens[0].strip('"')).resolve())
+    if len(names) != n:
+        raise InputFileError(f.path, f"expected {n} airfoil file names, found {len(names)}", "AFNames")
+    return names
+
+
+def read_discon_limits(path: str | Path) -> tuple[OperatingLimits, float]:
+    """Rated values and actuator limits from a ROSCO DISCON.IN; also the generator efficiency."""
+    f = KeyValueFile(path, "DISCON.IN")
+    gear = f.float("WE_GearboxRatio", default=1.0)
+    efficiency = f.float("VS_GenEff") / 100.0
+    limits = OperatingLimits(
+        rated_power=f.float("VS_RtPwr"),
+        rated_rotor_speed=f.float("PC_RefSpd") / gear,
+        min_rotor_speed=f.float("VS_MinOMSpd") / gear,
+        optimal_tsr=f.float("VS_TSRopt"),
+        rated_generator_torque=f.float("VS_RtTq") * gear,
+        max_generator_torque=f.float("VS_MaxTq") * gear,
+        min_pitch=f.float("PC_MinPit"),
+        max_pitch=np.deg2rad(25.0),
+        max_pitch_rate=f.float("PC_MaxRat"),
+        max_torque_rate=f.float("VS_MaxRat") * gear,
+    )
+    return limits, efficiency
+
+
+def load_openfast_turbine(fst_path: str | Path, name: str | None = None) -> Turbine:
+    """Build a :class:`Turbine` from an OpenFAST deck (``.fst`` and the files it names).
+
+    Reads ElastoDyn (rotor geometry, hub and generator inertia), the ElastoDyn blade
+    file (blade mass), AeroDyn15 with its blade and polar files, ServoDyn and the
+    DISCON.IN it points to (rated values and limits).
+    """
+    fst = KeyValueFile(fst_path, "OpenFAST input file")
+    ed = KeyValueFile(fst.path_of("EDFile"), "ElastoDyn file")
+    ad = KeyValueFile(fst.path_of("AeroFile"), "AeroDyn file")
+    sd = KeyValueFile(fst.path_of("ServoFile"), "ServoDyn file")
+
+    blade_table = read_aerodyn_blade(ad.path_of("ADBlFile(1)"))
+    polar_files = _afnames(ad)
+    af_ids = blade_table[:, 6].astype(int)
+    if af_ids.min() < 1 or af_ids.max() > len(polar_files):
+        raise InputFileError(ad.path, f"blade airfoil ids {af_ids.min()}..{af_ids.max()} "
+                             f"outside 1..{len(polar_files)}", "BlAFID")
+    polars = {i: read_airfoil_polar(polar_files[i - 1]) for i in sorted(set(af_ids))}
+    mass_fraction, mass_density = read_elastodyn_blade_mass(ed.path_of("BldFile1"))
+
+    tip_radius = ed.float("TipRad")
+    hub_radius = ed.float("HubRad")
+    span = blade_table[:, 0]
+    # AeroDyn's BlSpn runs from the root to the tip; ElastoDyn's TipRad - HubRad is the
+    # same length. A mismatch means the two files describe different blades.
+    if abs(span[-1] - (tip_radius - hub_radius)) > 1e-3 * tip_radius:
+        raise InputFileError(ad.path, f"blade length {span[-1]:.3f} m differs from ElastoDyn "
+                             f"TipRad-HubRad = {tip_radius - hub_radius:.3f} m", "BlSpn")
+    blade = Blade(
+        span=span,
+        chord=blade_table[:, 5],
+        twist=np.deg2rad(blade_table[:, 4]),
+        airfoil_span=span,
+        airfoils=tuple(polars[i] for i in af_ids),
+        mass_span=mass_fraction * span[-1],
+        mass_density=mass_density,
+    )
+    tilt = np.deg2rad(ed.float("ShftTilt"))
+    overhang = ed.float("OverHang")
+    rotor = Rotor(
+        blade=blade,
+        n_blades=ed.int("NumBl"),
+        hub_radius=hub_radius,
+        # OpenFAST: negative PreCone tilts the tips upwind; ours is positive upwind.
+        cone_angle=-np.deg2rad(ed.float("PreCone(1)")),
+        # OpenFAST: negative ShftTilt lifts the upwind end; ours is positive nose up.
+        shaft_tilt=-tilt,
+        apex_offset=(overhang * np.cos(tilt), ed.float("Twr2Shft") + overhang * np.sin(tilt)),
+        tower_top_height=ed.float("TowerHt"),
+        air_density=ad.float("AirDens", default=fst.float("AirDens", default=1.225)),
+    )
+    limits, efficiency = read_discon_limits(sd.path_of("DLL_InFile"))
+    drivetrain = Drivetrain(
+        gearbox_ratio=ed.float("GBRatio"),
+        generator_efficiency=efficiency,
+        generator_inertia=ed.float("GenIner"),
+        hub_inertia=ed.float("HubIner"),
+        hub_mass=ed.float("HubMass"),
+    )
+    return Turbine(name=name or fst.path.stem, rotor=rotor, drivetrain=drivetrain,
+                   limits=limits, source=fst.path)
