@@ -212,3 +212,39 @@ class OperatingSchedule:
             if all(abs(x - vr) > 1e-6 for x in v):
                 v.append(vr)
         return [self.operating_point(x) for x in sorted(v)]
+
+
+# column name -> (attribute, factor) of the operating-point table; units in the names
+_COLUMNS = {
+    "wind_speed": ("wind_speed", 1.0),
+    "region": ("region", None),
+    "rotor_speed_rpm": ("rotor_speed", 30.0 / np.pi),
+    "pitch_deg": ("pitch", 180.0 / np.pi),
+    "tsr": ("tsr", 1.0),
+    "aero_power_kw": ("aero_power", 1e-3),
+    "electrical_power_kw": ("electrical_power", 1e-3),
+    "aero_torque_knm": ("aero_torque", 1e-3),
+    "generator_torque_knm": ("generator_torque", 1e-3),
+    "thrust_kn": ("thrust", 1e-3),
+    "cp": ("cp", 1.0),
+    "ct": ("ct", 1.0),
+    "dtau_domega_knm_s_per_rad": ("dtau_domega", 1e-3),
+    "dtau_dbeta_knm_per_rad": ("dtau_dbeta", 1e-3),
+    "dtau_dv_knm_s_per_m": ("dtau_dv", 1e-3),
+    "dthrust_domega_kn_s_per_rad": ("dthrust_domega", 1e-3),
+    "dthrust_dbeta_kn_per_rad": ("dthrust_dbeta", 1e-3),
+    "dthrust_dv_kn_s_per_m": ("dthrust_dv", 1e-3),
+    "dtau_dv_closed_loop_knm_s_per_m": ("dtau_dv_closed_loop", 1e-3),
+    "dthrust_dv_closed_loop_kn_s_per_m": ("dthrust_dv_closed_loop", 1e-3),
+    "domega_dv_rad_per_m": ("domega_dv", 1.0),
+    "dbeta_dv_rad_s_per_m": ("dbeta_dv", 1.0),
+}
+
+
+def operating_point_columns(points: list[OperatingPoint]) -> dict[str, list]:
+    """The operating points as named columns with the units the names carry."""
+    out: dict[str, list] = {}
+    for name, (attr, factor) in _COLUMNS.items():
+        values = [getattr(p, attr) for p in points]
+        out[name] = values if factor is None else [float(v) * factor for v in values]
+    return out

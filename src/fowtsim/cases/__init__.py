@@ -1,0 +1,1 @@
+"""The paper's studies and (later) the case schema and runners."""

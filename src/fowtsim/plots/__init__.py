@@ -1,0 +1,1 @@
+"""Figures. matplotlib is imported here only, lazily, with the Agg backend."""

@@ -1,0 +1,42 @@
+"""`fowtsim steady` writes the files the issue names. Kind: regression."""
+
+from __future__ import annotations
+
+import csv
+
+import xarray as xr
+from click.testing import CliRunner
+
+from fowtsim.cli import main
+
+REQUIRED = ["wind_speed", "rotor_speed_rpm", "pitch_deg", "tsr", "aero_power_kw",
+            "aero_torque_knm", "thrust_kn", "cp", "ct", "dtau_domega_knm_s_per_rad",
+            "dtau_dbeta_knm_per_rad", "dtau_dv_knm_s_per_m", "dthrust_domega_kn_s_per_rad",
+            "dthrust_dbeta_kn_per_rad", "dthrust_dv_kn_s_per_m",
+            "dthrust_dv_closed_loop_kn_s_per_m", "dtau_dv_closed_loop_knm_s_per_m"]
+
+
+def test_help_lists_subcommands():
+    result = CliRunner().invoke(main, ["--help"])
+    assert result.exit_code == 0 and "steady" in result.output
+
+
+def test_steady_writes_outputs(tmp_path):
+    out = tmp_path / "steady"
+    result = CliRunner().invoke(main, ["steady", "--out", str(out), "--n-radial", "20",
+                                       "--n-azimuth", "4"])
+    assert result.exit_code == 0, result.output
+    assert "rated wind speed" in result.output
+    with open(out / "operating_points.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert set(REQUIRED) <= set(rows[0])
+    assert float(rows[0]["wind_speed"]) == 3.0 and float(rows[-1]["wind_speed"]) == 25.0
+    ds = xr.open_dataset(out / "performance_surfaces.nc")
+    assert set(ds.data_vars) == {"cp", "ct", "cq"} and ds.cp.dims == ("tsr", "pitch")
+    for name in ("fig7_operating_points.png", "fig8_performance_surfaces.png", "fig9_cp_ct.png"):
+        assert (out / name).stat().st_size > 10_000
+
+
+def test_info_prints_rotor_inertia():
+    result = CliRunner().invoke(main, ["steady", "--info"])
+    assert result.exit_code == 0 and "rotor inertia I_r" in result.output
