@@ -38,7 +38,8 @@ def test_cp_ct_over_operating_range(disk, rosco_table):
 
 def test_peak_cp_and_its_tsr(disk, rosco_table):
     t = rosco_table
-    tsr = np.arange(7.0, 10.51, 0.1)
+    # rounded so that grid points are exact decimals and the 0.5 bound is not at the mercy of round-off
+    tsr = np.round(np.arange(7.0, 10.51, 0.1), 10)
     pitch = np.arange(-3.0, 2.01, 0.25)
     ours = performance_surfaces(disk, tsr, pitch, ROSCO_WIND, ROSCO_SHEAR).cp.values
     ref = RectBivariateSpline(t.tsr, t.pitch_deg, t.cp, kx=3, ky=3)(tsr, pitch)

@@ -55,8 +55,9 @@ def test_truncated_polar_table(tmp_path):
         read_airfoil_polar(p)
 
 
-def test_cli_prints_one_error_line():
-    result = CliRunner().invoke(main, ["steady", "--turbine", "NREL-6MW", "--info"])
+@pytest.mark.parametrize("turbine", ["NREL-6MW", "/no/such/turbine.yaml", "/no/such/deck.fst"])
+def test_cli_prints_one_error_line(turbine):
+    result = CliRunner().invoke(main, ["steady", "--turbine", turbine, "--info"])
     assert result.exit_code == 2
     lines = [ln for ln in result.output.splitlines() if ln.strip()]
-    assert len(lines) == 1 and lines[0].startswith("fowtsim: error:") and "NREL-6MW" in lines[0]
+    assert len(lines) == 1 and lines[0].startswith("fowtsim: error:") and turbine in lines[0]
