@@ -1,0 +1,210 @@
+"""Full-field wind on a regular y-z grid in time (the TurbSim layout), its compiled
+interpolation at arbitrary points, and the rotor-disk average of Eqs. (32)-(33).
+
+Sampling conventions
+--------------------
+* Bilinear in (y, z), linear in time.
+* Frozen turbulence (Taylor): the field is a y-z plane at x = 0 convected downwind at
+  ``propagation_speed``; a point at downwind position x sees the plane of time
+  ``t - x / propagation_speed``. This is what OpenFAST's InflowWind does with TurbSim
+  full fields, so a rotor that surges or pitches downwind samples the field consistently.
+* A point outside the grid in y or z takes the value on the nearest grid edge (constant
+  extrapolation), never zero; :meth:`WindField.check_covers` rejects a grid that does not
+  cover the rotor at set-up, so this only guards against small excursions of a moving rotor.
+* Times beyond the field wrap around if the field is periodic, otherwise take the last plane.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fowtsim._numerics import njit
+
+
+class WindFieldError(ValueError):
+    """A wind field that cannot serve the requested use (names what is wrong)."""
+
+
+@dataclass(frozen=True)
+class WindField:
+    """Velocities ``u[it, iz, iy, k]`` (k = u, v, w along x, y, z) [m/s].
+
+    Parameters
+    ----------
+    y : (ny,) uniform lateral coordinates [m] (y to port, OpenFAST convention)
+    z : (nz,) uniform heights above still water level or ground [m]
+    dt : time step [s]
+    u : (nt, nz, ny, 3) float32 or float64 velocities [m/s]
+    propagation_speed : convection speed of the frozen field [m/s] (usually the mean
+        hub-height speed)
+    periodic : whether the field repeats after ``nt * dt``
+    """
+
+    y: np.ndarray
+    z: np.ndarray
+    dt: float
+    u: np.ndarray
+    propagation_speed: float
+    periodic: bool = False
+
+    def __post_init__(self) -> None:
+        y = np.asarray(self.y, float)
+        z = np.asarray(self.z, float)
+        object.__setattr__(self, "y", y)
+        object.__setattr__(self, "z", z)
+        if self.u.ndim != 4 or self.u.shape[1:] != (z.size, y.size, 3):
+            raise WindFieldError(f"u must have shape (nt, {z.size}, {y.size}, 3), got {self.u.shape}")
+        if self.dt <= 0:
+            raise WindFieldError(f"time step must be positive, got {self.dt}")
+        if self.propagation_speed <= 0:
+            raise WindFieldError(f"propagation speed must be positive, got {self.propagation_speed}")
+        for name, c in (("y", y), ("z", z)):
+            if c.size >= 2 and not np.allclose(np.diff(c), c[1] - c[0], rtol=1e-6, atol=1e-9):
+                raise WindFieldError(f"{name} grid must be uniform")
+            if c.size >= 2 and c[1] <= c[0]:
+                raise WindFieldError(f"{name} grid must be increasing")
+
+    @property
+    def n_steps(self) -> int:
+        return self.u.shape[0]
+
+    @property
+    def duration(self) -> float:
+        """Time covered by the planes [s] (a periodic field repeats after this)."""
+        return self.n_steps * self.dt if self.periodic else (self.n_steps - 1) * self.dt
+
+    def check_covers(self, hub_y: float, hub_z: float, radius: float) -> None:
+        """Raise :class:`WindFieldError` unless the grid covers a disk of ``radius``."""
+        tol = 1e-6
+        if (self.y[0] > hub_y - radius + tol or self.y[-1] < hub_y + radius - tol
+                or self.z[0] > hub_z - radius + tol or self.z[-1] < hub_z + radius - tol):
+            raise WindFieldError(
+                f"wind grid y {self.y[0]:g}..{self.y[-1]:g} m, z {self.z[0]:g}..{self.z[-1]:g} m "
+                f"does not cover the rotor (centre y={hub_y:g}, z={hub_z:g} m, radius {radius:g} m)")
+
+    def sample(self, t: float, points: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+        """Velocities (n, 3) at time ``t`` and points (n, 3) = (x, y, z) [m]."""
+        points = np.ascontiguousarray(points, dtype=float).reshape(-1, 3)
+        if out is None:
+            out = np.empty((points.shape[0], 3))
+        sample_field(self.u, self.y[0], _inv_step(self.y), self.z[0], _inv_step(self.z),
+                     1.0 / self.dt, self.propagation_speed, self.periodic, float(t), points, out)
+        return out
+
+
+def _inv_step(c: np.ndarray) -> float:
+    return 1.0 / (c[1] - c[0]) if c.size > 1 else 0.0
+
+
+@njit
+def _axis(x, x0, inv_dx, n):
+    """Cell index and weight for a uniform axis, clamped to the end values."""
+    if n == 1:
+        return 0, 0.0
+    s = (x - x0) * inv_dx
+    if s <= 0.0:
+        return 0, 0.0
+    if s >= n - 1:
+        return n - 2, 1.0
+    k = int(s)
+    return k, s - k
+
+
+@njit
+def sample_field(u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, out):
+    """Compiled interpolation of a full field at points (n, 3) and time ``t``; writes ``out``."""
+    nt, nz, ny = u.shape[0], u.shape[1], u.shape[2]
+    for p in range(points.shape[0]):
+        tau = (t - points[p, 0] / speed) * inv_dt
+        if periodic:
+            tau = tau % nt
+            i0 = int(tau)
+            wt = tau - i0
+            i1 = (i0 + 1) % nt
+        else:
+            if tau <= 0.0:
+                i0, wt = 0, 0.0
+            elif tau >= nt - 1:
+                i0, wt = max(nt - 2, 0), 1.0 if nt > 1 else 0.0
+            else:
+                i0 = int(tau)
+                wt = tau - i0
+            i1 = min(i0 + 1, nt - 1)
+        iy, wy = _axis(points[p, 1], y0, inv_dy, ny)
+        iz, wz = _axis(points[p, 2], z0, inv_dz, nz)
+        iy1 = min(iy + 1, ny - 1)
+        iz1 = min(iz + 1, nz - 1)
+        for k in range(3):
+            acc = 0.0
+            for it, w_t in ((i0, 1.0 - wt), (i1, wt)):
+                plane = ((1.0 - wz) * ((1.0 - wy) * u[it, iz, iy, k] + wy * u[it, iz, iy1, k])
+                         + wz * ((1.0 - wy) * u[it, iz1, iy, k] + wy * u[it, iz1, iy1, k]))
+                acc += w_t * plane
+            out[p, k] = acc
+
+
+def steady_field(mean_speed: float, hub_height: float, shear_exponent: float = 0.0,
+                 width: float = 260.0, n_points: int = 21, duration: float = 0.0,
+                 dt: float = 1.0) -> WindField:
+    """Steady wind with power-law shear ``U(z) = mean_speed (z / hub_height)^alpha``.
+
+    Default exponent 0 (uniform); the paper's offshore value is 0.14.
+    """
+    if mean_speed <= 0:
+        raise WindFieldError(f"mean wind speed must be positive, got {mean_speed}")
+    half = 0.5 * width
+    y = np.linspace(-half, half, n_points)
+    z = np.linspace(hub_height - half, hub_height + half, n_points)
+    if z[0] <= 0:
+        raise WindFieldError(f"grid of width {width} m reaches below z = 0 at hub height {hub_height} m")
+    profile = mean_speed * (z / hub_height) ** shear_exponent
+    nt = max(int(round(duration / dt)) + 1, 2)
+    u = np.zeros((nt, z.size, y.size, 3))
+    u[..., 0] = profile[None, :, None]
+    return WindField(y=y, z=z, dt=dt, u=u, propagation_speed=mean_speed)
+
+
+def disk_points(hub_height: float, hub_radius: float, rotor_radius: float, n_radial: int = 50,
+                n_azimuth: int = 36, hub_y: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Points (n_r * n_theta, 3) of Eq. (33) on the rotor plane x = 0, and their area weights.
+
+    ``r_i = R_hub + (i - 0.5) dr`` and ``theta_j = (j - 0.5) dtheta``; the point is
+    ``(0, r_i cos(theta_j), H + r_i sin(theta_j))`` with weight ``r_i dr dtheta / S``.
+    """
+    dr = (rotor_radius - hub_radius) / n_radial
+    r = hub_radius + (np.arange(n_radial) + 0.5) * dr
+    theta = (np.arange(n_azimuth) + 0.5) * 2 * np.pi / n_azimuth
+    rr, tt = np.meshgrid(r, theta, indexing="ij")
+    pts = np.zeros((n_radial * n_azimuth, 3))
+    pts[:, 1] = hub_y + (rr * np.cos(tt)).ravel()
+    pts[:, 2] = hub_height + (rr * np.sin(tt)).ravel()
+    area = np.pi * (rotor_radius**2 - hub_radius**2)
+    weights = (rr * dr * 2 * np.pi / n_azimuth).ravel() / area
+    return pts, weights
+
+
+def rotor_average_series(field: WindField, hub_height: float, hub_radius: float,
+                         rotor_radius: float, n_radial: int = 50, n_azimuth: int = 36,
+                         times: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Hub-height wind (HHwind) and rotor-disk-averaged wind (RAwind, Eq. 33) in time.
+
+    Returns (hh, ra), the u component at the hub point and the area-weighted average of u
+    over the disk, at ``times`` (default: the field's own time steps).
+    """
+    field.check_covers(0.0, hub_height, rotor_radius)
+    pts, weights = disk_points(hub_height, hub_radius, rotor_radius, n_radial, n_azimuth)
+    if times is None:
+        times = np.arange(field.n_steps) * field.dt
+    hub = np.array([[0.0, 0.0, hub_height]])
+    hh = np.empty(len(times))
+    ra = np.empty(len(times))
+    buf = np.empty((pts.shape[0], 3))
+    hub_buf = np.empty((1, 3))
+    for k, t in enumerate(times):
+        field.sample(t, pts, buf)
+        ra[k] = weights @ buf[:, 0]
+        field.sample(t, hub, hub_buf)
+        hh[k] = hub_buf[0, 0]
+    return hh, ra
