@@ -5,6 +5,7 @@ This is the only package that imports numba directly; kernels elsewhere import
 """
 
 from fowtsim._numerics.jit import njit
+from fowtsim._numerics.rotations import rotation_xyz
 from fowtsim._numerics.tables import uniform_lookup, uniform_grid
 
-__all__ = ["njit", "uniform_lookup", "uniform_grid"]
+__all__ = ["njit", "rotation_xyz", "uniform_lookup", "uniform_grid"]

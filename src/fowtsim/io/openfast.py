@@ -67,6 +67,22 @@ class KeyValueFile:
         """A file name given under ``key``, resolved relative to this file."""
         return (self.path.parent / self.str(key)).resolve()
 
+    def matrix(self, key: str, n_rows: int, n_cols: int) -> np.ndarray:
+        """A matrix written as ``n_rows`` lines of ``n_cols`` numbers, the first line
+        ending with ``key`` (HydroDyn's AddF0, AddCLin, AddBLin, AddBQuad)."""
+        for i, line in enumerate(self.lines):
+            tokens = _split(line)
+            if len(tokens) > n_cols and tokens[n_cols] == key:
+                rows = [tokens[:n_cols]] + [_split(x)[:n_cols] for x in self.lines[i + 1:i + n_rows]]
+                try:
+                    out = np.array([[float(t) for t in r] for r in rows])
+                except ValueError:
+                    out = None
+                if out is None or out.shape != (n_rows, n_cols):
+                    raise InputFileError(self.path, f"expected {n_rows} rows of {n_cols} numbers", key)
+                return out
+        raise InputFileError(self.path, "required key is missing", key)
+
     def table_after(self, key: str, n_rows: int, header_lines: int, n_cols: int) -> np.ndarray:
         """The ``n_rows`` numeric rows starting ``header_lines`` after ``key``.
 

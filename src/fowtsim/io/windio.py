@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from fowtsim.io.errors import InputFileError, require_file
+from fowtsim.model.platform import Member
 from fowtsim.model.rotor import Airfoil, Blade, Rotor
 from fowtsim.model.turbine import Drivetrain, OperatingLimits, Turbine
 
@@ -176,3 +177,69 @@ def load_windio_turbine(path: str | Path, name: str | None = None,
     )
     return Turbine(name=name or str(_get(data, "name", p, default=p.stem)), rotor=rotor,
                    drivetrain=drivetrain, limits=limits, source=p)
+
+
+def _joint_xyz(joint: dict, path: Path) -> np.ndarray:
+    loc = np.asarray(joint.get("location"), float)
+    if loc.shape != (3,):
+        raise InputFileError(path, "joint location needs 3 numbers",
+                             f"floating_platform.joints[{joint.get('name')}]")
+    if joint.get("cylindrical", False):
+        r, theta = loc[0], np.deg2rad(loc[1])
+        return np.array([r * np.cos(theta), r * np.sin(theta), loc[2]])
+    return loc
+
+
+def read_windio_platform_members(path: str | Path) -> tuple[Member, ...]:
+    """Circular members of ``components.floating_platform`` for Morison drag.
+
+    Joints may be Cartesian or cylindrical ([r, theta_deg, z]); ``axial_joints`` of a
+    member (the pontoon ends on the column axes) become joints too. A member that
+    starts or ends on another member's axial joint is trimmed by that member's radius,
+    so the part inside the column carries no drag twice.
+    """
+    p = require_file(path, "windIO turbine file")
+    data = read_windio_yaml(p)
+    key = "components.floating_platform"
+    joints = {j.get("name"): _joint_xyz(j, p) for j in _get(data, f"{key}.joints", p)}
+    members = _get(data, f"{key}.members", p)
+    radius_of_axial: dict[str, float] = {}
+    for m in members:
+        if m.get("joint1") not in joints or m.get("joint2") not in joints:
+            continue
+        a, b = joints[m["joint1"]], joints[m["joint2"]]
+        d = np.asarray(_get(m, "outer_shape.outer_diameter.values", p), float)
+        for aj in m.get("axial_joints", []) or []:
+            s = float(aj["grid"])
+            joints[aj["name"]] = a + s * (b - a)
+            radius_of_axial[aj["name"]] = 0.5 * float(np.interp(s, [0, 1], [d[0], d[-1]]))
+    out = []
+    for m in members:
+        name = m.get("name", "?")
+        shape = _get(m, "outer_shape.shape", p, default="circular")
+        if shape != "circular":
+            raise InputFileError(p, f"member {name}: only circular members are supported, got {shape!r}",
+                                 f"{key}.members")
+        ends = []
+        for jk in ("joint1", "joint2"):
+            jn = m.get(jk)
+            if jn not in joints:
+                raise InputFileError(p, f"member {name}: unknown joint {jn!r}", f"{key}.members.{jk}")
+            ends.append(joints[jn].copy())
+        axis = ends[1] - ends[0]
+        length = float(np.linalg.norm(axis))
+        unit = axis / length
+        trim = [radius_of_axial.get(m.get("joint1"), 0.0), radius_of_axial.get(m.get("joint2"), 0.0)]
+        if trim[0] + trim[1] >= length:
+            continue
+        ends[0] = ends[0] + trim[0] * unit
+        ends[1] = ends[1] - trim[1] * unit
+        diameters = np.asarray(_get(m, "outer_shape.outer_diameter.values", p), float)
+        try:
+            out.append(Member(name=name, end_a=tuple(ends[0]), end_b=tuple(ends[1]),
+                              diameter=float(diameters.mean()),
+                              drag_coefficient=float(m.get("Cd", 0.8)),
+                              added_mass_coefficient=float(m.get("Ca", 1.0))))
+        except ValueError as exc:
+            raise InputFileError(p, str(exc), f"{key}.members[{name}]") from None
+    return tuple(out)

@@ -1,0 +1,111 @@
+"""Radiation: the Cummins equation's memory term (paper Eq. 2, F_rad).
+
+F_rad(t) = -A_inf xi''(t) - int_0^T K(tau) xi'(t - tau) dtau, with the retardation
+kernel K(t) = (2/pi) int_0^inf B(omega) cos(omega t) d omega (Cummins 1962; Ogilvie 1964).
+
+We evaluate the convolution directly, compiled, with the trapezoidal rule on the
+simulation step (a fitted state-space model would be cheaper per step but adds a fit
+error and a fitting step per database; the direct sum over the kernel's non-zero terms
+costs a few microseconds here and is exact to the quadrature). Only the (i, j) pairs
+whose kernel is not negligible are kept.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fowtsim._numerics import njit
+from fowtsim.model.platform import HydroDatabase
+
+
+def retardation_kernel(hydro: HydroDatabase, t: np.ndarray, n_omega: int = 4000) -> np.ndarray:
+    """K(t) of shape (nt, 6, 6) from B(omega), by the cosine transform.
+
+    B is interpolated linearly on a fine uniform grid from 0 (where B = 0) to the last
+    database frequency and taken as zero beyond it, as HydroDyn does.
+    """
+    w_data = np.concatenate([[0.0], hydro.omega])
+    b_data = np.concatenate([np.zeros((1, 6, 6)), hydro.radiation_damping])
+    w = np.linspace(0.0, w_data[-1], n_omega)
+    b = np.empty((n_omega, 6, 6))
+    for i in range(6):
+        for j in range(6):
+            b[:, i, j] = np.interp(w, w_data, b_data[:, i, j])
+    weights = np.full(n_omega, w[1] - w[0])
+    weights[[0, -1]] *= 0.5
+    cos = np.cos(np.outer(np.asarray(t, float), w)) * weights
+    return (2 / np.pi) * np.einsum("tw,wij->tij", cos, b)
+
+
+def added_mass_from_kernel(kernel: np.ndarray, dt: float, added_mass_inf: np.ndarray,
+                           omega: np.ndarray) -> np.ndarray:
+    """A(omega) = A_inf - (1/omega) int_0^T K(t) sin(omega t) dt (Ogilvie's relation),
+    a check that the kernel carries the database's frequency dependence."""
+    t = np.arange(kernel.shape[0]) * dt
+    weights = np.full(t.size, dt)
+    weights[[0, -1]] *= 0.5
+    sin = np.sin(np.outer(omega, t)) * weights
+    return added_mass_inf[None] - np.einsum("wt,tij->wij", sin, kernel) / omega[:, None, None]
+
+
+@dataclass(frozen=True, eq=False)
+class RadiationMemory:
+    """The retardation kernel sampled at the simulation step, packed for the kernel.
+
+    kernel[k, p] = K_{row[p], col[p]}(k dt) for the kept pairs p; trapezoid weights are
+    folded in (the lag-0 term carries dt/2, the last lag dt/2).
+    """
+
+    dt: float
+    row: np.ndarray
+    col: np.ndarray
+    kernel: np.ndarray
+    duration: float
+
+    @staticmethod
+    def build(hydro: HydroDatabase, dt: float, duration: float = 60.0,
+              relative_tolerance: float = 1e-4) -> RadiationMemory:
+        n = int(round(duration / dt))
+        t = np.arange(n + 1) * dt
+        k = retardation_kernel(hydro, t)
+        scale = np.abs(k).max(axis=0)
+        keep = scale > relative_tolerance * scale.max()
+        rows, cols = np.nonzero(keep)
+        w = np.full(n + 1, dt)
+        w[[0, -1]] *= 0.5
+        return RadiationMemory(dt=dt, row=rows.astype(np.int64), col=cols.astype(np.int64),
+                               kernel=np.ascontiguousarray(k[:, rows, cols] * w[:, None]),
+                               duration=n * dt)
+
+    @property
+    def n_lags(self) -> int:
+        return self.kernel.shape[0]
+
+    def empty_history(self) -> np.ndarray:
+        """Ring buffer of past velocities (n_lags, 6), all zero (the body starts at rest)."""
+        return np.zeros((self.n_lags, 6))
+
+
+@njit
+def memory_force_history(kernel, row, col, history, head, out):
+    """The part of the memory force that uses past velocities (lags 1..n_lags-1).
+
+    ``history[(head - m) % n]`` is the velocity m steps before the step being computed
+    (m = 1 the latest stored). Writes -sum into ``out`` (6,).
+    """
+    n = kernel.shape[0]
+    for d in range(6):
+        out[d] = 0.0
+    for m in range(1, n):
+        slot = (head - m) % n
+        for p in range(row.size):
+            out[row[p]] -= kernel[m, p] * history[slot, col[p]]
+
+
+@njit
+def memory_force_add_current(kernel, row, col, velocity, out):
+    """Add the lag-0 term -K(0) dt/2 v(t) to ``out``."""
+    for p in range(row.size):
+        out[row[p]] -= kernel[0, p] * velocity[col[p]]

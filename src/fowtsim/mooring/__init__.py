@@ -1,0 +1,2 @@
+"""Mooring: the compiled elastic catenary, the quasi-static line system and the bridge
+to the dynamic lumped-mass MoorDyn."""

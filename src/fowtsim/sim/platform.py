@@ -1,0 +1,289 @@
+"""The floating platform in the time domain: Eq. (1) with the forces of Eq. (2) and the
+mooring, integrated at a fixed step by the compiled ABM4 loop.
+
+(M + A_inf) xi'' = F_hs+weight + F_exci(t, x, y) + F_mem + F_drag + F_moor + F_add + F_ext
+
+State y = (xi, xi') (12,), plus the radiation memory (velocity ring buffer) and the
+derivative history of the integrator. The model choices (drag from members or from a
+quadratic matrix, quasi-static lines or none) are made when the arrays are packed:
+an unused force gets empty arrays, so the kernel has no mode switches.
+``external_force`` (n_steps + 1, 6) is the hook through which the rotor (or any user
+load, or MoorDyn) adds its loads, held over each step.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fowtsim._numerics import njit, rotation_xyz
+from fowtsim.hydro.excitation import ExcitationComponents, excitation_force
+from fowtsim.hydro.hydrostatics import additional_matrix_force, hydrostatic_gravity_force
+from fowtsim.hydro.morison import DragStrips, morison_drag_force
+from fowtsim.hydro.radiation import RadiationMemory, memory_force_add_current, memory_force_history
+from fowtsim.model.platform import Platform
+from fowtsim.mooring.quasistatic import QuasiStaticLines, mooring_force
+from fowtsim.sim.integrators import AB, AM, HISTORY, abm_correct, abm_predict, push_history
+from fowtsim.waves.realisation import WaveRealisation
+
+DRAG_MODELS = ("members", "quadratic", "none")
+MOORING_MODELS = ("quasi-static", "moordyn", "none")
+RUNAWAY = np.array([2000.0, 2000.0, 200.0, 1.2, 1.2, 3.2])  # |xi| beyond these: unstable
+
+
+class SimulationUnstable(RuntimeError):
+    """The simulation produced NaN or a runaway state; carries time, state and the
+    results up to that step."""
+
+    def __init__(self, message: str, time: float, state: np.ndarray, partial=None):
+        super().__init__(message)
+        self.time = time
+        self.state = state
+        self.partial = partial
+
+
+@dataclass(frozen=True, eq=False)
+class PlatformModel:
+    """Everything the compiled loop needs, packed as arrays (built once per case)."""
+
+    platform: Platform
+    waves: WaveRealisation
+    dt: float
+    n_steps: int
+    drag_model: str
+    mooring_model: str
+    inv_mass: np.ndarray
+    body: tuple
+    extra: tuple
+    excitation: ExcitationComponents
+    radiation: RadiationMemory
+    strips: DragStrips
+    strip_velocity: np.ndarray
+    lines: QuasiStaticLines
+
+    @staticmethod
+    def build(platform: Platform, waves: WaveRealisation, *, dt: float, duration: float,
+              drag_model: str = "members", mooring_model: str = "quasi-static",
+              radiation_memory: float = 60.0, strip_length: float = 2.0,
+              mass=None) -> PlatformModel:
+        if drag_model not in DRAG_MODELS:
+            raise ValueError(f"drag model must be one of {DRAG_MODELS}, got {drag_model!r}")
+        if mooring_model not in MOORING_MODELS:
+            raise ValueError(f"mooring model must be one of {MOORING_MODELS}, got {mooring_model!r}")
+        if not dt > 0 or not duration > 0:
+            raise ValueError("dt and duration must be positive")
+        hydro = platform.hydro
+        mass = mass or platform.mass
+        n_steps = int(round(duration / dt))
+        m_total = mass.matrix() + hydro.added_mass_inf
+        g = hydro.gravity
+        body = (hydro.hydrostatic_stiffness.copy(), hydro.water_density * g * hydro.displaced_volume,
+                hydro.center_of_buoyancy.copy(), mass.mass * g, mass.center_of_mass.copy())
+        quad = platform.additional_quadratic_damping if drag_model == "quadratic" else np.zeros((6, 6))
+        extra = (platform.additional_preload.copy(), platform.additional_stiffness.copy(),
+                 platform.additional_linear_damping.copy(), np.ascontiguousarray(quad))
+        if drag_model == "members":
+            if not platform.members:
+                raise ValueError(f"platform {platform.name} has no members for Morison drag; "
+                                 "use drag model 'quadratic' or 'none'")
+            strips = DragStrips.from_members(platform.members, hydro.water_density, strip_length)
+        else:
+            strips = DragStrips.empty()
+        strip_velocity = waves.velocity_series(strips.position, n_steps + 1, dt) if strips.n_strips \
+            else np.zeros((n_steps + 1, 0, 3))
+        if mooring_model == "quasi-static":
+            if platform.mooring is None:
+                raise ValueError(f"platform {platform.name} has no mooring lines")
+            lines = QuasiStaticLines.from_system(platform.mooring, hydro.water_density, g)
+        else:
+            lines = QuasiStaticLines.empty()
+        return PlatformModel(
+            platform=platform, waves=waves, dt=dt, n_steps=n_steps, drag_model=drag_model,
+            mooring_model=mooring_model, inv_mass=np.linalg.inv(m_total), body=body, extra=extra,
+            excitation=ExcitationComponents.build(hydro, waves),
+            radiation=RadiationMemory.build(hydro, dt, radiation_memory),
+            strips=strips, strip_velocity=np.ascontiguousarray(strip_velocity), lines=lines,
+        )
+
+    def packed(self) -> tuple:
+        e, r, s, m = self.excitation, self.radiation, self.strips, self.lines
+        return (self.inv_mass, self.body, self.extra,
+                (e.omega, e.kx, e.ky, e.phase, e.coeff_re, e.coeff_im),
+                (r.kernel, r.row, r.col),
+                (s.position, s.axis, s.coefficient, self.strip_velocity),
+                (m.anchor, m.fairlead, m.properties))
+
+
+@njit
+def platform_loads(step, y, body, extra, rad, drag, moor, step_force, hv, tension, rot, work, force):
+    """The total load (6,) on the platform for state y at step ``step``.
+
+    ``step_force`` holds the loads computed once per step: the radiation memory of the
+    past velocities, the wave excitation (at the predicted position: the position
+    changes by O(dt^5) between predictor and corrector) and the external load.
+    Returns False if a mooring line failed to converge.
+    """
+    q = y[:6]
+    v = y[6:]
+    rotation_xyz(q[3], q[4], q[5], rot)
+    for i in range(6):
+        force[i] = step_force[i]
+    hydrostatic_gravity_force(q, rot, body[0], body[1], body[2], body[3], body[4], force)
+    additional_matrix_force(q, v, extra[0], extra[1], extra[2], extra[3], force)
+    memory_force_add_current(rad[0], rad[1], rad[2], v, force)
+    morison_drag_force(q, v, rot, drag[0], drag[1], drag[2], drag[3][step], force)
+    return mooring_force(q, rot, moor[0], moor[1], moor[2], hv, tension, work, force)
+
+
+@njit
+def step_loads(t, y_pred, exc, rad, vel_hist, head, external, out):
+    """Loads held over one step: memory of past velocities + excitation + external."""
+    memory_force_history(rad[0], rad[1], rad[2], vel_hist, head, out)
+    excitation_force(t, y_pred[0], y_pred[1], exc[0], exc[1], exc[2], exc[3], exc[4], exc[5], out)
+    for i in range(6):
+        out[i] += external[i]
+
+
+@njit
+def _derivative(y, force, inv_mass, f):
+    for i in range(6):
+        f[i] = y[6 + i]
+        acc = 0.0
+        for j in range(6):
+            acc += inv_mass[i, j] * force[j]
+        f[6 + i] = acc
+
+
+@njit
+def platform_loop(first, last, dt, y, f_hist, n_hist, vel_hist, head, hv, inv_mass, body, extra,
+                  exc, rad, drag, moor, external, out_y, out_tension, out_force):
+    """Advance steps first -> last (exclusive end index of states), recording y, fairlead
+    tensions and the total load at each new step. Returns (steps done, n_hist, head,
+    status) with status 0 ok, 1 non-finite or runaway state, 2 mooring failure."""
+    n_lags = vel_hist.shape[0]
+    rot = np.empty((3, 3))
+    work = np.empty(6)
+    mem = np.zeros(6)
+    force = np.zeros(6)
+    y_pred = np.empty(12)
+    y_new = np.empty(12)
+    f_pred = np.empty(12)
+    f_new = np.empty(12)
+    tension = np.zeros(moor[0].shape[0])
+    for n in range(first, last):
+        t_next = (n + 1) * dt
+        abm_predict(y, f_hist, n_hist, dt, AB, y_pred)
+        step_loads(t_next, y_pred, exc, rad, vel_hist, head, external[n + 1], mem)
+        ok = platform_loads(n + 1, y_pred, body, extra, rad, drag, moor, mem, hv, tension, rot,
+                            work, force)
+        _derivative(y_pred, force, inv_mass, f_pred)
+        abm_correct(y, f_pred, f_hist, n_hist, dt, AM, y_new)
+        ok = ok and platform_loads(n + 1, y_new, body, extra, rad, drag, moor, mem, hv, tension,
+                                   rot, work, force)
+        _derivative(y_new, force, inv_mass, f_new)
+        push_history(f_hist, f_new)
+        n_hist = min(n_hist + 1, HISTORY)
+        for i in range(12):
+            y[i] = y_new[i]
+        for i in range(6):
+            vel_hist[head, i] = y[6 + i]
+        head = (head + 1) % n_lags
+        for i in range(12):
+            out_y[n + 1, i] = y[i]
+        for i in range(tension.size):
+            out_tension[n + 1, i] = tension[i]
+        for i in range(6):
+            out_force[n + 1, i] = force[i]
+        for i in range(6):
+            if not (abs(y[i]) < RUNAWAY[i]) or not np.isfinite(y[6 + i]):
+                return n + 1 - first, n_hist, head, 1
+        if not ok:
+            return n + 1 - first, n_hist, head, 2
+    return last - first, n_hist, head, 0
+
+
+@njit
+def platform_initial_loads(y, body, extra, exc, rad, drag, moor, external, hv, force):
+    """Loads at t = 0 (no radiation memory yet), for the first derivative."""
+    rot = np.empty((3, 3))
+    work = np.empty(6)
+    tension = np.zeros(moor[0].shape[0])
+    held = np.zeros(6)
+    excitation_force(0.0, y[0], y[1], exc[0], exc[1], exc[2], exc[3], exc[4], exc[5], held)
+    for i in range(6):
+        held[i] += external[i]
+    return platform_loads(0, y, body, extra, rad, drag, moor, held, hv, tension, rot, work,
+                          force), tension
+
+
+class PlatformIntegrator:
+    """Steps a :class:`PlatformModel` in time; the compiled loop does the work.
+
+    ``advance(k)`` runs k steps with the external force table; ``step(external)`` runs
+    one step with an external load given now (the Python-stepped path used by MoorDyn
+    and by Python hooks).
+    """
+
+    def __init__(self, model: PlatformModel, q0=None, v0=None, external_force=None):
+        self.model = model
+        n = model.n_steps
+        self.y = np.zeros(12)
+        if q0 is not None:
+            self.y[:6] = q0
+        if v0 is not None:
+            self.y[6:] = v0
+        self.external = np.zeros((n + 1, 6)) if external_force is None else \
+            np.ascontiguousarray(np.broadcast_to(external_force, (n + 1, 6)), float).copy()
+        self.packed = model.packed()
+        self.states = np.full((n + 1, 12), np.nan)
+        self.tensions = np.full((n + 1, model.lines.n_lines), np.nan)
+        self.loads = np.full((n + 1, 6), np.nan)
+        self.hv = model.lines.warm_start()
+        self.vel_hist = model.radiation.empty_history()
+        self.head = 0
+        self.f_hist = np.zeros((HISTORY, 12))
+        inv_mass, body, extra, exc, rad, drag, moor = self.packed
+        force = np.zeros(6)
+        ok, tension = platform_initial_loads(self.y, body, extra, exc, rad, drag, moor,
+                                             self.external[0], self.hv, force)
+        if not ok:
+            raise SimulationUnstable("mooring did not converge at the initial pose", 0.0, self.y.copy())
+        f0 = np.zeros(12)
+        _derivative(self.y, force, inv_mass, f0)
+        push_history(self.f_hist, f0)
+        self.n_hist = 1
+        self.step_index = 0
+        self.states[0] = self.y
+        self.tensions[0] = tension
+        self.loads[0] = force
+
+    @property
+    def time(self) -> float:
+        return self.step_index * self.model.dt
+
+    def advance(self, n_steps: int | None = None) -> None:
+        last = self.model.n_steps if n_steps is None else min(self.step_index + n_steps, self.model.n_steps)
+        inv_mass, body, extra, exc, rad, drag, moor = self.packed
+        done, self.n_hist, self.head, status = platform_loop(
+            self.step_index, last, self.model.dt, self.y, self.f_hist, self.n_hist, self.vel_hist,
+            self.head, self.hv, inv_mass, body, extra, exc, rad, drag, moor, self.external,
+            self.states, self.tensions, self.loads)
+        self.step_index += done
+        if status:
+            what = "non-finite or runaway platform state" if status == 1 else "a mooring line failed to converge"
+            raise SimulationUnstable(f"simulation unstable at t = {self.time:.3f} s: {what}; "
+                                     f"state = {np.array2string(self.y[:6], precision=4)}",
+                                     self.time, self.y.copy())
+
+    def predict(self) -> np.ndarray:
+        """The predicted state at the next step (what the corrector will start from);
+        a time-marching load model such as MoorDyn is stepped to it."""
+        y_pred = np.empty(12)
+        abm_predict(self.y, self.f_hist, self.n_hist, self.model.dt, AB, y_pred)
+        return y_pred
+
+    def step(self, external: np.ndarray | None = None) -> None:
+        if external is not None:
+            self.external[self.step_index + 1] = external
+        self.advance(1)
