@@ -113,5 +113,78 @@ def steady(turbine_name: str, out_dir: Path, info: bool, n_radial: int, n_azimut
         click.echo(f"wrote {f}")
 
 
+@main.command()
+@click.option("--dof", "dofs", multiple=True,
+              type=click.Choice(["surge", "sway", "heave", "roll", "pitch", "yaw"]),
+              help="DOF to test (repeatable; default surge, heave, pitch, yaw).")
+@click.option("--platform", "platform_name", default="VolturnUS-S", show_default=True,
+              help="Built-in platform name or an OpenFAST .fst file.")
+@click.option("--mass", "mass_preset", type=click.Choice(["deck", "paper-table1"]), default="deck",
+              show_default=True, help="System mass: from the deck's ElastoDyn, or the paper's Table 1.")
+@click.option("--drag", "drag_model", type=click.Choice(["members", "quadratic", "none"]),
+              default="members", show_default=True, help="Viscous drag model.")
+@click.option("--mooring", "mooring_model", type=click.Choice(["quasi-static", "moordyn", "none"]),
+              default="quasi-static", show_default=True, help="Mooring model.")
+@click.option("--dt", default=0.05, show_default=True, type=click.FloatRange(min=1e-4, max=1.0),
+              help="Time step [s].")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
+              default=Path("results/decay"), show_default=True, help="Output folder.")
+@click.option("--no-plots", is_flag=True, help="Write the table only.")
+def decay(dofs, platform_name, mass_preset, drag_model, mooring_model, dt, out_dir, no_plots) -> None:
+    """Free-decay tests: natural frequencies and damping ratios of the floating system."""
+    from fowtsim.cases.platform_runs import decay_study
+
+    try:
+        study = decay_study(list(dofs) or None, out_dir, platform=platform_name, mass_preset=mass_preset,
+                            drag_model=drag_model, mooring_model=mooring_model, dt=dt,
+                            plots=not no_plots)
+    except _USER_ERRORS as exc:
+        _fail(exc)
+    t = study["table"]
+    click.echo(f"{'dof':>6} {'f [Hz]':>9} {'T [s]':>8} {'zeta [-]':>9}")
+    for k in range(len(t["dof"])):
+        click.echo(f"{t['dof'][k]:>6} {t['frequency_hz'][k]:9.5f} {t['period_s'][k]:8.2f} "
+                   f"{t['damping_ratio'][k]:9.4f}")
+    for f in study["files"]:
+        click.echo(f"wrote {f}")
+
+
+@main.command()
+@click.argument("case_file", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
+              default=Path("results/run"), show_default=True, help="Output folder.")
+def run(case_file: Path, out_dir: Path) -> None:
+    """Run a case file (platform-only: still water, regular or JONSWAP waves)."""
+    from fowtsim.cases.platform_runs import run_platform_case
+    from fowtsim.cases.schema import load_case
+    from fowtsim.sim.platform import SimulationUnstable
+
+    try:
+        case = load_case(case_file)
+    except _USER_ERRORS as exc:
+        _fail(exc)
+    with click.progressbar(length=1, label=f"{case.name}", file=sys.stderr) as bar:
+        last = [0]
+
+        def progress(done: int, total: int) -> None:
+            bar.length = total
+            bar.update(done - last[0])
+            last[0] = done
+
+        try:
+            result = run_platform_case(case, out_dir, source=case_file, progress=progress)
+        except (*_USER_ERRORS, SimulationUnstable) as exc:
+            _fail(exc)
+    s = result.statistics
+    click.echo(f"{'channel':<12} {'units':>6} {'mean':>11} {'std':>10} {'min':>11} {'max':>11}")
+    for k in range(len(s["channel"])):
+        click.echo(f"{s['channel'][k]:<12} {s['units'][k]:>6} {s['mean'][k]:11.4g} {s['std'][k]:10.4g} "
+                   f"{s['min'][k]:11.4g} {s['max'][k]:11.4g}")
+    click.echo(f"wall time {result.dataset.attrs.get('wall_time_s', float('nan'))} s "
+               f"for {case.duration:g} s simulated")
+    for f in result.files:
+        click.echo(f"wrote {f}")
+
+
 if __name__ == "__main__":  # pragma: no cover
     main()

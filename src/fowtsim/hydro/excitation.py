@@ -46,8 +46,9 @@ class ExcitationComponents:
 
 
 @njit
-def excitation_force(t, x, y, omega, kx, ky, phase, coeff_re, coeff_im, out):
-    """Add the excitation at time t and platform position (x, y) to ``out`` (6,)."""
+def excitation_force(t, x, y, omega, kx, ky, phase, coeff_re, coeff_im, scale, out):
+    """Add ``scale`` times the excitation at time t and platform position (x, y) to
+    ``out`` (6,); ``scale`` < 1 while the waves are ramped in."""
     f0 = f1 = f2 = f3 = f4 = f5 = 0.0
     for j in range(omega.size):
         theta = omega[j] * t - kx[j] * x - ky[j] * y + phase[j]
@@ -59,9 +60,9 @@ def excitation_force(t, x, y, omega, kx, ky, phase, coeff_re, coeff_im, out):
         f3 += coeff_re[3, j] * c - coeff_im[3, j] * s
         f4 += coeff_re[4, j] * c - coeff_im[4, j] * s
         f5 += coeff_re[5, j] * c - coeff_im[5, j] * s
-    out[0] += f0
-    out[1] += f1
-    out[2] += f2
-    out[3] += f3
-    out[4] += f4
-    out[5] += f5
+    out[0] += scale * f0
+    out[1] += scale * f1
+    out[2] += scale * f2
+    out[3] += scale * f3
+    out[4] += scale * f4
+    out[5] += scale * f5

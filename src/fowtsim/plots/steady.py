@@ -8,14 +8,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+from fowtsim.plots._mpl import pyplot, save_figure
 
 
 def _region_spans(ax, wind: np.ndarray, region: Sequence[str]) -> None:
@@ -30,7 +23,7 @@ def _region_spans(ax, wind: np.ndarray, region: Sequence[str]) -> None:
 
 def plot_operating_points(columns: Mapping[str, Sequence], path: str | Path, title: str = "") -> Path:
     """Fig. 7: rotor speed, pitch, TSR, torque, power and thrust against wind speed."""
-    plt = _pyplot()
+    plt = pyplot()
     v = np.asarray(columns["wind_speed"], float)
     region = list(columns["region"])
     panels = [
@@ -56,8 +49,7 @@ def plot_operating_points(columns: Mapping[str, Sequence], path: str | Path, tit
         ax.set_xlabel("wind speed [m/s]")
     fig.suptitle(title or "Steady-state operating points (regions 1.5 / 2 / 3 shaded)")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path)
     return Path(path)
 
 
@@ -65,7 +57,7 @@ def plot_performance_surfaces(tsr: np.ndarray, pitch_deg: np.ndarray, cp: np.nda
                               ct: np.ndarray, columns: Mapping[str, Sequence],
                               path: str | Path) -> Path:
     """Fig. 8: Cp and Ct contours over pitch x TSR with the operating points on top."""
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(12, 5))
     region = np.asarray(columns["region"])
     op_tsr = np.asarray(columns["tsr"], float)
@@ -83,8 +75,7 @@ def plot_performance_surfaces(tsr: np.ndarray, pitch_deg: np.ndarray, cp: np.nda
         ax.set_ylabel("tip-speed ratio [-]")
         ax.legend(fontsize=8, loc="upper right")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path)
     return Path(path)
 
 
@@ -92,7 +83,7 @@ def plot_coefficients(columns: Mapping[str, Sequence], path: str | Path,
                       reference: Mapping[str, Sequence] | None = None,
                       reference_label: str = "reference") -> Path:
     """Fig. 9: Cp and Ct against wind speed, with an optional reference on the same schedule."""
-    plt = _pyplot()
+    plt = pyplot()
     v = np.asarray(columns["wind_speed"], float)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     for ax, key in zip(axes, ("cp", "ct")):
@@ -104,6 +95,5 @@ def plot_coefficients(columns: Mapping[str, Sequence], path: str | Path,
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path)
     return Path(path)

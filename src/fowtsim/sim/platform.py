@@ -43,6 +43,13 @@ class SimulationUnstable(RuntimeError):
         self.partial = partial
 
 
+def wave_ramp_factor(t: np.ndarray, ramp: float) -> np.ndarray:
+    """(1 - cos(pi t / ramp)) / 2 up to ``ramp``, then 1 (all ones for ramp = 0)."""
+    if ramp <= 0:
+        return np.ones_like(t)
+    return np.where(t < ramp, 0.5 * (1 - np.cos(np.pi * np.clip(t, 0, ramp) / ramp)), 1.0)
+
+
 @dataclass(frozen=True, eq=False)
 class PlatformModel:
     """Everything the compiled loop needs, packed as arrays (built once per case)."""
@@ -61,12 +68,18 @@ class PlatformModel:
     strips: DragStrips
     strip_velocity: np.ndarray
     lines: QuasiStaticLines
+    wave_scale: np.ndarray
 
     @staticmethod
     def build(platform: Platform, waves: WaveRealisation, *, dt: float, duration: float,
               drag_model: str = "members", mooring_model: str = "quasi-static",
               radiation_memory: float = 60.0, strip_length: float = 2.0,
-              mass=None) -> PlatformModel:
+              mass=None, wave_ramp: float = 0.0) -> PlatformModel:
+        """Pack a platform, a sea state and the model choices for the compiled loop.
+
+        ``wave_ramp`` [s]: the excitation and the wave kinematics are ramped in with a
+        smooth (1 - cos)/2 over this time, so a run starts without a transient kick.
+        """
         if drag_model not in DRAG_MODELS:
             raise ValueError(f"drag model must be one of {DRAG_MODELS}, got {drag_model!r}")
         if mooring_model not in MOORING_MODELS:
@@ -90,8 +103,10 @@ class PlatformModel:
             strips = DragStrips.from_members(platform.members, hydro.water_density, strip_length)
         else:
             strips = DragStrips.empty()
+        wave_scale = wave_ramp_factor(np.arange(n_steps + 1) * dt, wave_ramp)
         strip_velocity = waves.velocity_series(strips.position, n_steps + 1, dt) if strips.n_strips \
             else np.zeros((n_steps + 1, 0, 3))
+        strip_velocity *= wave_scale[:, None, None]
         if mooring_model == "quasi-static":
             if platform.mooring is None:
                 raise ValueError(f"platform {platform.name} has no mooring lines")
@@ -104,12 +119,13 @@ class PlatformModel:
             excitation=ExcitationComponents.build(hydro, waves),
             radiation=RadiationMemory.build(hydro, dt, radiation_memory),
             strips=strips, strip_velocity=np.ascontiguousarray(strip_velocity), lines=lines,
+            wave_scale=wave_scale,
         )
 
     def packed(self) -> tuple:
         e, r, s, m = self.excitation, self.radiation, self.strips, self.lines
         return (self.inv_mass, self.body, self.extra,
-                (e.omega, e.kx, e.ky, e.phase, e.coeff_re, e.coeff_im),
+                (e.omega, e.kx, e.ky, e.phase, e.coeff_re, e.coeff_im, self.wave_scale),
                 (r.kernel, r.row, r.col),
                 (s.position, s.axis, s.coefficient, self.strip_velocity),
                 (m.anchor, m.fairlead, m.properties))
@@ -137,10 +153,11 @@ def platform_loads(step, y, body, extra, rad, drag, moor, step_force, hv, tensio
 
 
 @njit
-def step_loads(t, y_pred, exc, rad, vel_hist, head, external, out):
+def step_loads(t, step, y_pred, exc, rad, vel_hist, head, external, out):
     """Loads held over one step: memory of past velocities + excitation + external."""
     memory_force_history(rad[0], rad[1], rad[2], vel_hist, head, out)
-    excitation_force(t, y_pred[0], y_pred[1], exc[0], exc[1], exc[2], exc[3], exc[4], exc[5], out)
+    excitation_force(t, y_pred[0], y_pred[1], exc[0], exc[1], exc[2], exc[3], exc[4], exc[5],
+                     exc[6][step], out)
     for i in range(6):
         out[i] += external[i]
 
@@ -174,7 +191,7 @@ def platform_loop(first, last, dt, y, f_hist, n_hist, vel_hist, head, hv, inv_ma
     for n in range(first, last):
         t_next = (n + 1) * dt
         abm_predict(y, f_hist, n_hist, dt, AB, y_pred)
-        step_loads(t_next, y_pred, exc, rad, vel_hist, head, external[n + 1], mem)
+        step_loads(t_next, n + 1, y_pred, exc, rad, vel_hist, head, external[n + 1], mem)
         ok = platform_loads(n + 1, y_pred, body, extra, rad, drag, moor, mem, hv, tension, rot,
                             work, force)
         _derivative(y_pred, force, inv_mass, f_pred)
@@ -210,7 +227,7 @@ def platform_initial_loads(y, body, extra, exc, rad, drag, moor, external, hv, f
     work = np.empty(6)
     tension = np.zeros(moor[0].shape[0])
     held = np.zeros(6)
-    excitation_force(0.0, y[0], y[1], exc[0], exc[1], exc[2], exc[3], exc[4], exc[5], held)
+    excitation_force(0.0, y[0], y[1], exc[0], exc[1], exc[2], exc[3], exc[4], exc[5], exc[6][0], held)
     for i in range(6):
         held[i] += external[i]
     return platform_loads(0, y, body, extra, rad, drag, moor, held, hv, tension, rot, work,

@@ -142,6 +142,14 @@ class WaveRealisation:
             return np.zeros(np.shape(np.atleast_1d(t)))
         return np.cos(self._phase(t, x, y)) @ self.amplitude
 
+    def elevation_series(self, n_steps: int, dt: float, x: float = 0.0, y: float = 0.0) -> np.ndarray:
+        """eta at times k dt, k = 0..n_steps-1, at (x, y) (inverse FFT when possible)."""
+        if self.n_components == 0:
+            return np.zeros(n_steps)
+        s = x * np.cos(self.heading) + y * np.sin(self.heading)
+        coeff = (self.amplitude * np.exp(1j * (self.phase - self.wave_number * s)))[None, :]
+        return self._series(coeff, n_steps, dt)[:, 0]
+
     def _depth_factors(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """cosh(k(z+h))/sinh(kh) and sinh(k(z+h))/sinh(kh) for points (n,) x components."""
         k = self.wave_number[None, :]

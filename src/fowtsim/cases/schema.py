@@ -1,0 +1,176 @@
+"""The case file schema (YAML), validated strictly: unknown keys are rejected, every
+quantity has a unit (SI by default, or written with the value: "1 h", "8.5 m"), and
+impossible values name the key.
+
+A platform case::
+
+    name: jonswap-8.5m
+    platform: VolturnUS-S          # or an OpenFAST .fst
+    mass: deck                     # or paper-table1 (Table 1 of the paper)
+    duration: 1 h
+    dt: auto                       # wave period / 200 (the paper's choice)
+    waves: {kind: jonswap, hs: 8.5, tp: 13.1, gamma: 2.75, seed: 1}
+    hydro: {drag: members}         # members | quadratic (HydroDyn AddBQuad) | none
+    mooring: {model: quasi-static} # quasi-static | moordyn | none
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from fowtsim.cases.units import Angle, Force, Length, Moment, Time
+from fowtsim.io.errors import InputFileError
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Waves(_Strict):
+    """Still water, a regular Airy wave (height, period) or a JONSWAP sea (hs, tp)."""
+
+    kind: Literal["still", "regular", "jonswap"] = "still"
+    height: Length | None = Field(None, description="regular wave height, crest to trough [m]")
+    period: Time | None = Field(None, description="regular wave period [s]")
+    hs: Length | None = Field(None, description="significant wave height [m]")
+    tp: Time | None = Field(None, description="spectral peak period [s]")
+    gamma: float = Field(2.75, ge=1.0, le=10.0, description="JONSWAP peakedness [-]")
+    heading: Angle = Field(0.0, description="direction the waves travel to [deg], 0 = +x")
+    seed: int = Field(1, description="random seed of the phases")
+    phase: Angle = Field(0.0, description="regular wave phase at the origin [deg]")
+    ramp: Time = Field(0.0, ge=0.0, description="time over which the waves are ramped in [s]")
+
+    @model_validator(mode="after")
+    def _complete(self) -> Waves:
+        need = {"regular": ("height", "period"), "jonswap": ("hs", "tp"), "still": ()}[self.kind]
+        for key in need:
+            if getattr(self, key) is None:
+                raise ValueError(f"waves.{key} is required for waves.kind = {self.kind}")
+        for key in ("height", "hs"):
+            v = getattr(self, key)
+            if v is not None and v < 0:
+                raise ValueError(f"waves.{key} must be >= 0 m, got {v}")
+        for key in ("period", "tp"):
+            v = getattr(self, key)
+            if v is not None and v <= 0:
+                raise ValueError(f"waves.{key} must be > 0 s, got {v}")
+        other = {"regular": ("hs", "tp"), "jonswap": ("height", "period"),
+                 "still": ("height", "period", "hs", "tp")}[self.kind]
+        for key in other:
+            if getattr(self, key) is not None:
+                raise ValueError(f"waves.{key} does not apply to waves.kind = {self.kind}")
+        return self
+
+    @property
+    def period_for_step(self) -> float | None:
+        return self.period if self.kind == "regular" else self.tp if self.kind == "jonswap" else None
+
+
+class Hydro(_Strict):
+    drag: Literal["members", "quadratic", "none"] = Field(
+        "members", description="Morison drag on the members (paper), HydroDyn's AddBQuad, or none")
+    radiation_memory: Time = Field(60.0, gt=0, description="length of the retardation kernel [s]")
+    strip_length: Length = Field(2.0, gt=0, description="Morison strip length [m]")
+
+
+class Mooring(_Strict):
+    model: Literal["quasi-static", "moordyn", "none"] = "quasi-static"
+    moordyn_dt: Time = Field(0.001, gt=0, description="MoorDyn internal step [s]")
+
+
+class Initial(_Strict):
+    """Offsets from the static equilibrium at t = 0 (m and deg)."""
+
+    surge: Length = 0.0
+    sway: Length = 0.0
+    heave: Length = 0.0
+    roll: Angle = 0.0
+    pitch: Angle = 0.0
+    yaw: Angle = 0.0
+
+
+class ExternalLoad(_Strict):
+    """A constant load on the platform reference point, ramped in over ``ramp``."""
+
+    fx: Force = 0.0
+    fy: Force = 0.0
+    fz: Force = 0.0
+    mx: Moment = 0.0
+    my: Moment = 0.0
+    mz: Moment = 0.0
+    ramp: Time = Field(0.0, ge=0.0)
+
+
+class Output(_Strict):
+    plots: bool = True
+    statistics_after: Time = Field(0.0, ge=0.0, description="start of the statistics window [s]")
+
+
+class PlatformCase(_Strict):
+    name: str = "case"
+    platform: str = "VolturnUS-S"
+    members_from: str | None = Field(None, description="windIO file with the Morison members (for a .fst)")
+    mass: Literal["deck", "paper-table1"] = "deck"
+    water_depth: Length | None = Field(None, description="overrides the platform's water depth [m]")
+    duration: Time = Field(600.0, gt=0)
+    dt: Time | Literal["auto"] = Field("auto", description="time step [s]; auto = wave period / 200")
+    waves: Waves = Waves()
+    hydro: Hydro = Hydro()
+    mooring: Mooring = Mooring()
+    initial: Initial = Initial()
+    external_load: ExternalLoad = ExternalLoad()
+    output: Output = Output()
+
+    @model_validator(mode="after")
+    def _check(self) -> PlatformCase:
+        if self.dt != "auto" and not self.dt > 0:
+            raise ValueError(f"dt must be > 0 s, got {self.dt}")
+        if self.water_depth is not None and not self.water_depth > 0:
+            raise ValueError(f"water_depth must be > 0 m, got {self.water_depth}")
+        if self.dt != "auto" and self.dt > self.duration:
+            raise ValueError("dt is longer than the duration")
+        return self
+
+    @property
+    def time_step(self) -> float:
+        if self.dt != "auto":
+            return float(self.dt)
+        period = self.waves.period_for_step
+        return period / 200.0 if period else 0.05
+
+
+def _format_error(exc: ValidationError) -> str:
+    parts = []
+    for err in exc.errors():
+        loc = ".".join(str(x) for x in err["loc"])
+        msg = err["msg"].removeprefix("Value error, ")
+        if err["type"] == "extra_forbidden":
+            msg = "unknown key"
+        parts.append(f"{loc}: {msg}" if loc else msg)
+    return "; ".join(parts)
+
+
+def parse_case(data: dict, source: str | Path | None = None) -> PlatformCase:
+    """Validate a case given as a dict (the parsed YAML)."""
+    if not isinstance(data, dict):
+        raise InputFileError(source, "a case file must be a mapping of keys to values")
+    try:
+        return PlatformCase.model_validate(data)
+    except ValidationError as exc:
+        raise InputFileError(source, _format_error(exc)) from None
+
+
+def load_case(path: str | Path) -> PlatformCase:
+    """Read and validate a YAML case file."""
+    p = Path(path)
+    if not p.is_file():
+        raise InputFileError(p, "case file not found")
+    try:
+        data = yaml.safe_load(p.read_text())
+    except yaml.YAMLError as exc:
+        raise InputFileError(p, f"not valid YAML: {exc}") from None
+    return parse_case(data or {}, p)
