@@ -22,3 +22,10 @@ def rosco_table():
     from fowtsim.io.rosco_tables import read_rotor_performance
 
     return read_rotor_performance(rosco_performance_table())
+
+
+@pytest.fixture(scope="session")
+def volturn():
+    from fowtsim.io.platforms import load_platform
+
+    return load_platform("VolturnUS-S")

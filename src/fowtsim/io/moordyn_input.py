@@ -1,8 +1,9 @@
 """MoorDyn input files (v1 and v2 layouts): line types, points and lines.
 
 Only what the quasi-static and dynamic models need is read: line type diameter,
-mass, EA; fixed (anchor) and vessel (fairlead) points; lines between them. The file
-itself is handed unchanged to the ``moordyn`` package for the dynamic model.
+mass, EA; fixed (anchor) and vessel (fairlead) points; lines between them. The
+dynamic model (:mod:`fowtsim.mooring.moordyn_bridge`) writes its own coupled-body v2
+file from the same :class:`MooringSystem`.
 """
 
 from __future__ import annotations
@@ -92,53 +93,3 @@ def read_moordyn_input(path: str | Path, water_depth: float | None = None) -> Mo
                                  unstretched_length=_float(p, row[4], "UnstrLen"),
                                  line_type=types[row[1]]))
     return MooringSystem(lines=tuple(lines), water_depth=float(depth), source=str(p))
-
-
-def write_moordyn_coupled_body(system: MooringSystem, path: str | Path, *, dt_mooring: float = 0.001,
-                               n_segments: int = 50, line_drag=(2.0, 0.4), line_added_mass=(0.82, 0.27),
-                               seabed_stiffness: float = 3.0e6, seabed_damping: float = 3.0e5) -> Path:
-    """Write a MoorDyn v2 file with the fairleads on one coupled 6-DOF body.
-
-    MoorDyn then returns the six mooring loads about the body reference point for a
-    given pose, which is how :mod:`fowtsim.mooring.moordyn_bridge` couples it.
-    """
-    path = Path(path)
-    types = {}
-    for line in system.lines:
-        types.setdefault(line.line_type.name, line.line_type)
-    out = ["--------------------- MoorDyn Input File ------------------------------------",
-           "written by fowtsim: fairleads on one coupled body",
-           "----------------------- LINE TYPES ------------------------------------------",
-           "TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx",
-           "(-) (m) (kg/m) (N) (N-s/-) (-) (-) (-) (-) (-)"]
-    for t in types.values():
-        out.append(f"{t.name} {t.diameter:.6g} {t.mass_per_length:.6g} {t.axial_stiffness:.6g} -1.0 0 "
-                   f"{line_drag[0]} {line_added_mass[0]} {line_drag[1]} {line_added_mass[1]}")
-    out += ["---------------------- BODIES -----------------------------------------------",
-            "ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG* I* Volume CdA* Ca*",
-            "(#) (-) (m) (m) (m) (deg) (deg) (deg) (kg) (m) (kg-m^2) (m^3) (m^2) (-)",
-            "1 coupled 0 0 0 0 0 0 0 0 0 0 0 0",
-            "---------------------- POINTS -----------------------------------------------",
-            "ID Attachment X Y Z Mass Volume CdA Ca",
-            "(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)"]
-    for k, line in enumerate(system.lines):
-        ax, ay, az = line.anchor
-        fx, fy, fz = line.fairlead
-        out.append(f"{2 * k + 1} Fixed {ax:.6f} {ay:.6f} {az:.6f} 0 0 0 0")
-        out.append(f"{2 * k + 2} Body1 {fx:.6f} {fy:.6f} {fz:.6f} 0 0 0 0")
-    out += ["---------------------- LINES ------------------------------------------------",
-            "ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs",
-            "(#) (name) (#) (#) (m) (-) (-)"]
-    for k, line in enumerate(system.lines):
-        out.append(f"{k + 1} {line.line_type.name} {2 * k + 1} {2 * k + 2} "
-                   f"{line.unstretched_length:.6f} {n_segments} -")
-    out += ["---------------------- OPTIONS ----------------------------------------------",
-            f"{dt_mooring} dtM", f"{seabed_stiffness} kbot", f"{seabed_damping} cbot",
-            f"{system.water_depth} WtrDpth", "1.0 dtIC", "60.0 TmaxIC", "4.0 CdScaleIC",
-            "0.001 threshIC",
-            "---------------------- OUTPUTS ----------------------------------------------",
-            *[f"FairTen{k + 1}" for k in range(len(system.lines))],
-            "END", "------------------------- need this line -------------------------------------", ""]
-    path.write_text("\n".join(out))
-    return path
-

@@ -13,7 +13,8 @@ resting on the seabed over L_B = L - V/w, with friction coefficient C_B:
     X_F = L_B + H/w asinh(V/H) + H L / EA + C_B w / (2 EA) [-L_B^2 + (L_B - H/(C_B w)) max(L_B - H/(C_B w), 0)]
     Z_F = H/w [sqrt(1 + (V/H)^2) - 1] + V^2 / (2 EA w)
 
-solved by Newton's method with the analytic Jacobian, warm-started from the previous
+A line slack enough to hang vertically (X_F + Z_F <= L) has H = 0. Otherwise Newton's
+method with the analytic Jacobian solves the equations, warm-started from the previous
 solution (Peyrot and Goulois' starting guess otherwise). Written by hand because it
 runs inside the compiled time loop (MoorPy's ``catenary`` costs 250-420 us a call).
 """
@@ -91,6 +92,11 @@ def solve_catenary(xf, zf, length, ea, w, cb, h0, v0, work):
     Returns (H, V, iterations); iterations = -1 if Newton did not converge (the last
     iterate is returned and the caller must treat it as a failure).
     """
+    if xf + zf <= length:
+        # slack: the line can hang vertically from the fairlead and lie on the seabed,
+        # so H = 0 and V carries the hanging part, Z_F = L_h + w L_h^2 / (2 EA)
+        hanging = (math.sqrt(1.0 + 2.0 * w * zf / ea) - 1.0) * ea / w
+        return 0.0, w * hanging, 0
     if h0 > 0.0:
         h, v = h0, v0
     else:

@@ -1,0 +1,87 @@
+"""Hydrodynamic force kernels: the retardation kernel carries the database's A(omega)
+(Ogilvie's relation), excitation at a displaced position is the phase-shifted linear
+excitation, Morison drag on a platform moving in still water is the analytic sum over
+members, and the model's restoring matches the WAMIT .hst (+ weight) terms."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fowtsim.hydro.excitation import ExcitationComponents, excitation_force
+from fowtsim.hydro.hydrostatics import gravity_stiffness
+from fowtsim.hydro.morison import DragStrips, morison_drag_force
+from fowtsim.hydro.radiation import added_mass_from_kernel, retardation_kernel
+from fowtsim.sim.drivers import static_loads
+from fowtsim.sim.platform import PlatformModel
+from fowtsim.waves import WaveRealisation
+
+
+def test_kernel_reproduces_the_frequency_dependent_added_mass(volturn):
+    h = volturn.hydro
+    dt = 0.05
+    kernel = retardation_kernel(h, np.arange(0, 120.0 + dt / 2, dt))
+    omega = h.omega[(h.omega > 0.3) & (h.omega < 2.5)]
+    a_rec = added_mass_from_kernel(kernel, dt, h.added_mass_inf, omega)
+    a_db = np.stack([np.interp(omega, h.omega, h.added_mass[:, i, i]) for i in range(6)], 1)
+    for i in (0, 2, 4):  # surge, heave, pitch
+        np.testing.assert_allclose(a_rec[:, i, i], a_db[:, i], rtol=0.03)
+    # the memory has died out by the HydroDyn default of 60 s
+    assert np.abs(kernel[int(60 / dt):, 2, 2]).max() < 0.02 * np.abs(kernel[:, 2, 2]).max()
+
+
+def test_excitation_at_a_displaced_position_is_phase_shifted(volturn):
+    waves = WaveRealisation.regular(2.0, 12.0, depth=volturn.water_depth)
+    exc = ExcitationComponents.build(volturn.hydro, waves)
+    x = volturn.hydro.excitation_at_heading(0.0)
+    om, k = waves.omega[0], waves.wave_number[0]
+    xi = np.array([np.interp(om, volturn.hydro.omega, x[:, d].real)
+                   + 1j * np.interp(om, volturn.hydro.omega, x[:, d].imag) for d in range(6)])
+    for t, surge in ((0.0, 0.0), (3.1, 0.0), (3.1, 25.0), (7.0, -12.0)):
+        out = np.zeros(6)
+        excitation_force(t, surge, 0.0, exc.omega, exc.kx, exc.ky, exc.phase, exc.coeff_re,
+                         exc.coeff_im, 1.0, out)
+        expected = (1.0 * xi * np.exp(1j * (om * t - k * surge))).real
+        np.testing.assert_allclose(out, expected, rtol=1e-10, atol=1e-6 * np.abs(xi).max())
+
+
+def test_morison_drag_of_a_platform_surging_in_still_water(volturn):
+    strips = DragStrips.from_members(volturn.members, 1025.0, strip_length=1.0)
+    u = 1.3
+    q = np.zeros(6)
+    v = np.array([u, 0, 0, 0, 0, 0.0])
+    out = np.zeros(6)
+    morison_drag_force(q, v, np.eye(3), strips.position, strips.axis, strips.coefficient,
+                       np.zeros((strips.n_strips, 3)), out)
+    # columns: 20 m below water; lower pontoons: 1 along x (no normal flow), 2 at +-60 deg
+    expected = 0.0
+    for m in volturn.members:
+        a, b = np.array(m.end_a), np.array(m.end_b)
+        if max(a[2], b[2]) < 0 or min(a[2], b[2]) < 0:
+            lo, hi = sorted([a, b], key=lambda p: p[2])
+            if hi[2] > 0:
+                hi = lo + (hi - lo) * (0 - lo[2]) / (hi[2] - lo[2])
+            axis = (hi - lo) / np.linalg.norm(hi - lo)
+            vn = -np.array([u, 0, 0]) + u * axis[0] * axis  # relative normal velocity
+            expected += 0.5 * 1025 * m.drag_coefficient * m.diameter * np.linalg.norm(hi - lo) \
+                * np.linalg.norm(vn) * vn[0]
+    columns = 0.5 * 1025 * 0.8 * 20.0 * (10.0 + 3 * 12.5) * u * u
+    pontoons = 2 * 0.5 * 1025 * 0.8 * 9.6148 * 40.5 * (u * np.sin(np.pi / 3)) * u * 0.75
+    assert out[0] == pytest.approx(-(columns + pontoons), rel=0.01)
+    assert out[0] == pytest.approx(expected, rel=1e-9)
+    assert abs(out[1]) < 1e-6 * abs(out[0])
+
+
+def test_restoring_matches_wamit_hst_and_weight(volturn):
+    model = PlatformModel.build(volturn, WaveRealisation.still_water(), dt=0.1, duration=1.0,
+                                mooring_model="none")
+    step = np.array([0.05, 0.05, 0.05, 1e-4, 1e-4, 1e-4])
+    c = np.zeros((6, 6))
+    for j in range(6):
+        dq = np.zeros(6)
+        dq[j] = step[j]
+        c[:, j] = -(static_loads(model, dq) - static_loads(model, -dq)) / (2 * step[j])
+    weight = volturn.mass.mass * volturn.hydro.gravity
+    expected = volturn.hydro.hydrostatic_stiffness + gravity_stiffness(weight, volturn.mass.center_of_mass)
+    for i, j in ((2, 2), (3, 3), (4, 4), (2, 4)):
+        assert c[i, j] == pytest.approx(expected[i, j], rel=1e-4, abs=1e-6 * expected[4, 4])
