@@ -17,6 +17,8 @@ $(VENV)/.installed: pyproject.toml
 
 run: $(VENV)/.installed
 	$(VENV)/bin/fowtsim steady --out $(OUT)/steady
+	$(VENV)/bin/fowtsim decay --out $(OUT)/decay
+	$(VENV)/bin/fowtsim run examples/platform_jonswap.yaml --out $(OUT)/jonswap
 
 test: $(VENV)/.installed
 	$(VENV)/bin/lint-imports
@@ -24,6 +26,7 @@ test: $(VENV)/.installed
 
 bench: $(VENV)/.installed
 	$(PY) benchmarks/bench_bemt.py
+	$(PY) benchmarks/bench_platform.py
 
 clean:
 	rm -rf $(VENV) $(OUT)

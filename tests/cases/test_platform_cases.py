@@ -100,11 +100,12 @@ def test_an_unstable_run_stops_with_the_time_and_keeps_earlier_results(tmp_path)
     out.mkdir()
     (out / "push.nc").write_bytes(b"earlier result")
     path = tmp_path / "push.yaml"
-    path.write_text("name: push\nduration: 600 s\ndt: 0.1\nexternal_load: {fx: 1 GN, ramp: 10 s}\n"
-                    "output: {plots: false}\n")
+    # no mooring: a steady 10 MN push drives the platform past any sensible offset
+    path.write_text("name: push\nduration: 1200 s\ndt: 0.2\nexternal_load: {fx: 10 MN, ramp: 10 s}\n"
+                    "mooring: {model: none}\noutput: {plots: false}\n")
     result = CliRunner().invoke(main, ["run", str(path), "--out", str(out)])
     assert result.exit_code == 2
     assert "unstable at t =" in result.output
     assert (out / "push.nc").read_bytes() == b"earlier result"
     partial = xr.open_dataset(out / "push_failed.nc")
-    assert partial.time.values[-1] < 600.0
+    assert partial.time.values[-1] < 1200.0

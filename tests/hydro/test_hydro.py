@@ -45,31 +45,26 @@ def test_excitation_at_a_displaced_position_is_phase_shifted(volturn):
         np.testing.assert_allclose(out, expected, rtol=1e-10, atol=1e-6 * np.abs(xi).max())
 
 
-def test_morison_drag_of_a_platform_surging_in_still_water(volturn):
+def test_morison_drag_of_a_platform_moving_in_still_water(volturn):
+    """Surge: the 4 columns (20 m below water) and the two pontoons at +-60 deg see the
+    normal flow u sin 60 on their 7 m high sides; heave: only the 12.5 m wide pontoon
+    tops and bottoms see flow (rectangular members split the normal velocity)."""
     strips = DragStrips.from_members(volturn.members, 1025.0, strip_length=1.0)
-    u = 1.3
-    q = np.zeros(6)
-    v = np.array([u, 0, 0, 0, 0, 0.0])
-    out = np.zeros(6)
-    morison_drag_force(q, v, np.eye(3), strips.position, strips.axis, strips.coefficient,
-                       np.zeros((strips.n_strips, 3)), out)
-    # columns: 20 m below water; lower pontoons: 1 along x (no normal flow), 2 at +-60 deg
-    expected = 0.0
-    for m in volturn.members:
-        a, b = np.array(m.end_a), np.array(m.end_b)
-        if max(a[2], b[2]) < 0 or min(a[2], b[2]) < 0:
-            lo, hi = sorted([a, b], key=lambda p: p[2])
-            if hi[2] > 0:
-                hi = lo + (hi - lo) * (0 - lo[2]) / (hi[2] - lo[2])
-            axis = (hi - lo) / np.linalg.norm(hi - lo)
-            vn = -np.array([u, 0, 0]) + u * axis[0] * axis  # relative normal velocity
-            expected += 0.5 * 1025 * m.drag_coefficient * m.diameter * np.linalg.norm(hi - lo) \
-                * np.linalg.norm(vn) * vn[0]
-    columns = 0.5 * 1025 * 0.8 * 20.0 * (10.0 + 3 * 12.5) * u * u
-    pontoons = 2 * 0.5 * 1025 * 0.8 * 9.6148 * 40.5 * (u * np.sin(np.pi / 3)) * u * 0.75
-    assert out[0] == pytest.approx(-(columns + pontoons), rel=0.01)
-    assert out[0] == pytest.approx(expected, rel=1e-9)
-    assert abs(out[1]) < 1e-6 * abs(out[0])
+    rho, cd, length = 1025.0, 0.8, 40.5
+    for dof, speed in ((0, 1.3), (2, 0.7)):
+        v = np.zeros(6)
+        v[dof] = speed
+        out = np.zeros(6)
+        morison_drag_force(np.zeros(6), v, np.eye(3), strips.position, strips.axis, strips.section_a,
+                           strips.section_b, strips.coefficient, np.zeros((strips.n_strips, 3)), out)
+        if dof == 0:
+            columns = 0.5 * rho * cd * 20.0 * (10.0 + 3 * 12.5) * speed**2
+            pontoons = 2 * 0.5 * rho * cd * 7.0 * length * speed**2 * np.sin(np.pi / 3) ** 3
+            assert out[0] == pytest.approx(-(columns + pontoons), rel=1e-3)
+            assert abs(out[1]) < 1e-6 * abs(out[0]) and abs(out[2]) < 1e-6 * abs(out[0])
+        else:
+            assert out[2] == pytest.approx(-3 * 0.5 * rho * cd * 12.5 * length * speed**2, rel=1e-3)
+            assert abs(out[0]) < 1e-6 * abs(out[2])
 
 
 def test_restoring_matches_wamit_hst_and_weight(volturn):

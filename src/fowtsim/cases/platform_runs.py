@@ -45,6 +45,16 @@ def build_platform(case: PlatformCase, source: Path | None = None) -> tuple[Plat
             raise InputFileError(source, f"water_depth {case.water_depth} m is not below the platform "
                                          f"draft {platform.draft} m", "water_depth")
         platform = platform.replace(water_depth=case.water_depth)
+    if case.hydro.database == "capytaine":
+        from fowtsim.hydro.capytaine_bridge import solve_platform
+        from fowtsim.io.capytaine import hydro_database_from_capytaine
+
+        h = case.hydro
+        omega = np.arange(h.omega_step, h.omega_max + 0.5 * h.omega_step, h.omega_step)
+        ds = solve_platform(platform.members, omega, headings_deg=(case.waves.heading,),
+                            water_depth=platform.water_depth, water_density=platform.hydro.water_density,
+                            gravity=platform.hydro.gravity, panel_size=h.panel_size)
+        platform = platform.replace(hydro=hydro_database_from_capytaine(ds))
     mass = paper_table1_mass(platform) if case.mass == "paper-table1" else platform.mass
     return platform, mass
 

@@ -73,6 +73,11 @@ class Waves(_Strict):
 class Hydro(_Strict):
     drag: Literal["members", "quadratic", "none"] = Field(
         "members", description="Morison drag on the members (paper), HydroDyn's AddBQuad, or none")
+    database: Literal["wamit", "capytaine"] = Field(
+        "wamit", description="WAMIT files of the deck, or Capytaine on a mesh of the members (cached)")
+    panel_size: Length = Field(2.5, gt=0, description="Capytaine panel size [m]")
+    omega_step: float = Field(0.1, gt=0, description="Capytaine frequency step [rad/s]")
+    omega_max: float = Field(2.5, gt=0, description="highest Capytaine frequency [rad/s]")
     radiation_memory: Time = Field(60.0, gt=0, description="length of the retardation kernel [s]")
     strip_length: Length = Field(2.0, gt=0, description="Morison strip length [m]")
 

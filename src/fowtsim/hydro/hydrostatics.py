@@ -52,3 +52,4 @@ def gravity_stiffness(weight: float, center_of_mass: np.ndarray) -> np.ndarray:
     c[3, 5] = weight * center_of_mass[0]
     c[4, 5] = weight * center_of_mass[1]
     return c
+

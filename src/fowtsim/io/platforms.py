@@ -4,6 +4,11 @@
 (system masses from ElastoDyn, WAMIT database via HydroDyn, MoorDyn lines) with the
 Morison members of windIO's IEA-15-240-RWT_VolturnUS-S.yaml (4 columns, 3 pontoons
 below water; the 3 upper braces sit above it).
+
+windIO gives the lower pontoons as circles of D = 9.6148 m; the platform has rectangular
+pontoons, 12.5 m wide and 7 m high (Allen et al. 2020, NREL/TP-5000-76773, and the
+WAMIT mesh shipped with the deck, whose pontoon panels span y = +-6.25 m, z = -20..-13 m).
+The built-in uses that rectangle, with windIO's axis, ends and drag coefficient.
 """
 
 from __future__ import annotations
@@ -14,10 +19,11 @@ import numpy as np
 
 from fowtsim.io.errors import InputFileError
 from fowtsim.io.turbines import umaine_semi_dir, windio_example
-from fowtsim.model.platform import Platform, RigidBodyMass
+from fowtsim.model.platform import Member, Platform, RigidBodyMass
 
 DEFAULT_PLATFORM = "VolturnUS-S"
 _VOLTURN_WINDIO = "IEA-15-240-RWT_VolturnUS-S.yaml"
+PONTOON_WIDTH, PONTOON_HEIGHT = 12.5, 7.0  # Allen et al. (2020), Table 2-1
 
 # Paper Table 1: the system of the 1:70 experiment (Ransley et al. 2022), CoM on the axis.
 TABLE1_MASS = 2.0093e7
@@ -48,7 +54,11 @@ def load_platform(name_or_path: str | Path = DEFAULT_PLATFORM, members_from: str
 
     key = str(name_or_path)
     if key == DEFAULT_PLATFORM:
-        members = read_windio_platform_members(windio_example(_VOLTURN_WINDIO))
+        members = tuple(
+            Member.rectangular(m.name, m.end_a, m.end_b, PONTOON_WIDTH, PONTOON_HEIGHT,
+                               m.drag_coefficient, m.added_mass_coefficient)
+            if m.name.startswith("Y_pontoon_lower") else m
+            for m in read_windio_platform_members(windio_example(_VOLTURN_WINDIO)))
         return load_openfast_platform(umaine_semi_dir() / "IEA-15-240-RWT-UMaineSemi.fst",
                                       members=members, name=DEFAULT_PLATFORM)
     path = Path(key)

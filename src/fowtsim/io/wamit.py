@@ -153,3 +153,40 @@ def read_wamit(root: str | Path, *, displaced_volume: float, center_of_buoyancy=
         displaced_volume=displaced_volume, center_of_buoyancy=np.asarray(center_of_buoyancy, float),
         water_density=water_density, gravity=gravity, water_depth=water_depth, source=str(root),
     )
+
+
+def read_wamit_gdf(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
+    """Low-order WAMIT geometry (``.gdf``): quadrilateral panels, mirrored for ISX/ISY.
+
+    Returns ``(hull, lid)``, panels of shape (n, 4, 3) [m]. Panels lying on the
+    still-water plane (z = 0) are the interior free surface that WAMIT's
+    irregular-frequency removal uses; they are returned apart as the lid.
+    A trailing panel number on a vertex line and a final ``NPAND`` line are allowed.
+    """
+    p = require_file(path, "WAMIT .gdf file")
+    lines = [ln for ln in p.read_text(errors="replace").splitlines() if ln.strip()]
+    try:
+        ulen = float(lines[1].split()[0])
+        isx, isy = (int(float(v)) for v in lines[2].split()[:2])
+        n_panels = int(float(lines[3].split()[0]))
+    except (IndexError, ValueError):
+        raise InputFileError(p, "header must give ULEN GRAV, ISX ISY and the number of panels") from None
+    coords = []
+    for ln in lines[4:]:
+        tokens = ln.split()
+        if len(tokens) < 3:
+            break
+        try:
+            coords.append([float(t) for t in tokens[:3]])
+        except ValueError:
+            raise InputFileError(p, f"vertex line is not numeric: {ln.strip()[:60]!r}") from None
+    if len(coords) < 4 * n_panels:
+        raise InputFileError(p, f"{n_panels} panels announced, {len(coords) // 4} found: truncated file?")
+    panels = np.array(coords[: 4 * n_panels]).reshape(n_panels, 4, 3) * ulen
+    for flag, axis in ((isx, 0), (isy, 1)):
+        if flag:
+            mirror = panels[:, ::-1, :].copy()  # reversed vertex order keeps the normals outward
+            mirror[:, :, axis] *= -1.0
+            panels = np.concatenate([panels, mirror])
+    on_plane = np.all(np.abs(panels[:, :, 2]) < 1e-6 * max(1.0, np.abs(panels).max()), axis=1)
+    return panels[~on_plane], panels[on_plane]

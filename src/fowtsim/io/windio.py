@@ -190,9 +190,20 @@ def _joint_xyz(joint: dict, path: Path) -> np.ndarray:
     return loc
 
 
+def _half_width(member: dict, path: Path) -> float:
+    """Half the width of a member across its axis (radius, or half the larger side)."""
+    shape = _get(member, "outer_shape.shape", path, default="circular")
+    if shape == "rectangular":
+        return 0.5 * max(float(np.mean(_get(member, f"outer_shape.side_length_{k}.values", path)))
+                         for k in "ab")
+    return 0.5 * float(np.mean(_get(member, "outer_shape.outer_diameter.values", path)))
+
+
 def read_windio_platform_members(path: str | Path) -> tuple[Member, ...]:
     """Circular members of ``components.floating_platform`` for Morison drag.
 
+    Circular and rectangular members are read (windIO's side_length_a, side_length_b;
+    windIO leaves the section rotation undefined, fowtsim puts side a horizontal).
     Joints may be Cartesian or cylindrical ([r, theta_deg, z]); ``axial_joints`` of a
     member (the pontoon ends on the column axes) become joints too. A member that
     starts or ends on another member's axial joint is trimmed by that member's radius,
@@ -208,18 +219,18 @@ def read_windio_platform_members(path: str | Path) -> tuple[Member, ...]:
         if m.get("joint1") not in joints or m.get("joint2") not in joints:
             continue
         a, b = joints[m["joint1"]], joints[m["joint2"]]
-        d = np.asarray(_get(m, "outer_shape.outer_diameter.values", p), float)
+        half = _half_width(m, p)
         for aj in m.get("axial_joints", []) or []:
             s = float(aj["grid"])
             joints[aj["name"]] = a + s * (b - a)
-            radius_of_axial[aj["name"]] = 0.5 * float(np.interp(s, [0, 1], [d[0], d[-1]]))
+            radius_of_axial[aj["name"]] = half
     out = []
     for m in members:
         name = m.get("name", "?")
         shape = _get(m, "outer_shape.shape", p, default="circular")
-        if shape != "circular":
-            raise InputFileError(p, f"member {name}: only circular members are supported, got {shape!r}",
-                                 f"{key}.members")
+        if shape not in ("circular", "rectangular"):
+            raise InputFileError(p, f"member {name}: only circular and rectangular members are "
+                                    f"supported, got {shape!r}", f"{key}.members")
         ends = []
         for jk in ("joint1", "joint2"):
             jn = m.get(jk)
@@ -234,12 +245,17 @@ def read_windio_platform_members(path: str | Path) -> tuple[Member, ...]:
             continue
         ends[0] = ends[0] + trim[0] * unit
         ends[1] = ends[1] - trim[1] * unit
-        diameters = np.asarray(_get(m, "outer_shape.outer_diameter.values", p), float)
+        cd, ca = float(m.get("Cd", 0.8)), float(m.get("Ca", 1.0))
         try:
-            out.append(Member(name=name, end_a=tuple(ends[0]), end_b=tuple(ends[1]),
-                              diameter=float(diameters.mean()),
-                              drag_coefficient=float(m.get("Cd", 0.8)),
-                              added_mass_coefficient=float(m.get("Ca", 1.0))))
+            if shape == "rectangular":
+                side_a = float(np.mean(_get(m, "outer_shape.side_length_a.values", p)))
+                side_b = float(np.mean(_get(m, "outer_shape.side_length_b.values", p)))
+                out.append(Member.rectangular(name, ends[0], ends[1], side_a, side_b, cd, ca))
+            else:
+                diameters = np.asarray(_get(m, "outer_shape.outer_diameter.values", p), float)
+                out.append(Member(name=name, end_a=tuple(ends[0]), end_b=tuple(ends[1]),
+                                  diameter=float(diameters.mean()), drag_coefficient=cd,
+                                  added_mass_coefficient=ca))
         except ValueError as exc:
             raise InputFileError(p, str(exc), f"{key}.members[{name}]") from None
     return tuple(out)

@@ -171,10 +171,13 @@ class HydroDatabase:
 
 @dataclass(frozen=True)
 class Member:
-    """A submerged circular member for Morison drag (strip theory).
+    """A submerged member for Morison drag (strip theory) and for the BEM mesh.
 
-    ``end_a`` and ``end_b`` are in the body frame [m]; the strips below the still-water
-    level in the undisplaced position carry drag.
+    ``end_a`` and ``end_b`` are in the body frame [m]. A circular member has a
+    ``diameter``; a rectangular one has ``side_a`` (along the section axis e_a, the
+    horizontal normal to the member for a horizontal or inclined member, x for a
+    vertical one) and ``side_b`` (along e_b = axis x e_a, upwards for a horizontal
+    member); ``diameter`` then holds the diameter of the circle of equal area.
     """
 
     name: str
@@ -183,14 +186,58 @@ class Member:
     diameter: float
     drag_coefficient: float
     added_mass_coefficient: float = 1.0
+    shape: str = "circular"
+    side_a: float = 0.0
+    side_b: float = 0.0
 
     def __post_init__(self) -> None:
+        if self.shape not in ("circular", "rectangular"):
+            raise ModelError(f"Member {self.name}: shape must be circular or rectangular, got {self.shape!r}")
+        if self.shape == "rectangular":
+            if not (self.side_a > 0 and self.side_b > 0):
+                raise ModelError(f"Member {self.name}: rectangular sides must be positive")
         if not self.diameter > 0:
             raise ModelError(f"Member {self.name}: diameter must be positive, got {self.diameter}")
         if self.drag_coefficient < 0:
             raise ModelError(f"Member {self.name}: drag coefficient must be >= 0")
         if np.allclose(self.end_a, self.end_b):
             raise ModelError(f"Member {self.name}: end points coincide")
+
+    @staticmethod
+    def rectangular(name: str, end_a, end_b, side_a: float, side_b: float, drag_coefficient: float,
+                    added_mass_coefficient: float = 1.0) -> Member:
+        return Member(name, tuple(end_a), tuple(end_b), float(2 * np.sqrt(side_a * side_b / np.pi)),
+                      drag_coefficient, added_mass_coefficient, "rectangular", side_a, side_b)
+
+    def section_axes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Unit vectors (axis, e_a, e_b) of the member in the body frame."""
+        a, b = np.asarray(self.end_a, float), np.asarray(self.end_b, float)
+        u = (b - a) / np.linalg.norm(b - a)
+        e_a = np.cross([0.0, 0.0, 1.0], u)
+        if np.linalg.norm(e_a) < 1e-9:  # vertical member
+            e_a = np.array([1.0, 0.0, 0.0])
+        e_a /= np.linalg.norm(e_a)
+        return u, e_a, np.cross(u, e_a)
+
+    def half_extent(self) -> float:
+        """Largest distance of the section boundary from the axis [m]."""
+        if self.shape == "rectangular":
+            return 0.5 * float(np.hypot(self.side_a, self.side_b))
+        return 0.5 * self.diameter
+
+    def contains(self, points: np.ndarray, margin: float = 1e-6) -> np.ndarray:
+        """Which points (n, 3) lie strictly inside the member."""
+        a = np.asarray(self.end_a, float)
+        u, e_a, e_b = self.section_axes()
+        length = float(np.linalg.norm(np.asarray(self.end_b, float) - a))
+        rel = np.atleast_2d(points) - a
+        s = rel @ u
+        along = (s > margin) & (s < length - margin)
+        if self.shape == "rectangular":
+            return along & (np.abs(rel @ e_a) < 0.5 * self.side_a - margin) \
+                & (np.abs(rel @ e_b) < 0.5 * self.side_b - margin)
+        radial = np.linalg.norm(rel - np.outer(s, u), axis=1)
+        return along & (radial < 0.5 * self.diameter - margin)
 
 
 @dataclass(frozen=True)

@@ -127,7 +127,7 @@ class PlatformModel:
         return (self.inv_mass, self.body, self.extra,
                 (e.omega, e.kx, e.ky, e.phase, e.coeff_re, e.coeff_im, self.wave_scale),
                 (r.kernel, r.row, r.col),
-                (s.position, s.axis, s.coefficient, self.strip_velocity),
+                (s.position, s.axis, s.section_a, s.section_b, s.coefficient, self.strip_velocity),
                 (m.anchor, m.fairlead, m.properties))
 
 
@@ -148,7 +148,7 @@ def platform_loads(step, y, body, extra, rad, drag, moor, step_force, hv, tensio
     hydrostatic_gravity_force(q, rot, body[0], body[1], body[2], body[3], body[4], force)
     additional_matrix_force(q, v, extra[0], extra[1], extra[2], extra[3], force)
     memory_force_add_current(rad[0], rad[1], rad[2], v, force)
-    morison_drag_force(q, v, rot, drag[0], drag[1], drag[2], drag[3][step], force)
+    morison_drag_force(q, v, rot, drag[0], drag[1], drag[2], drag[3], drag[4], drag[5][step], force)
     return mooring_force(q, rot, moor[0], moor[1], moor[2], hv, tension, work, force)
 
 
