@@ -92,7 +92,7 @@ def simulate_platform(model: PlatformModel, q0: np.ndarray | None = None, v0: np
     meta.update(platform=model.platform.name, waves=model.waves.description, dt=model.dt,
                 drag_model=model.drag_model, mooring_model=model.mooring_model)
     if model.mooring_model == "moordyn":
-        it = _run_with_moordyn(model, q0, v0, external_force, moordyn_dt, progress)
+        it = _run_with_moordyn(model, q0, v0, external_force, moordyn_dt, progress, meta)
     else:
         it = PlatformIntegrator(model, q0, v0, external_force)
         try:
@@ -107,30 +107,37 @@ def simulate_platform(model: PlatformModel, q0: np.ndarray | None = None, v0: np
     return _dataset(model, it, it.step_index, meta)
 
 
-def _run_with_moordyn(model, q0, v0, external_force, dt_mooring, progress) -> PlatformIntegrator:
+def _run_with_moordyn(model, q0, v0, external_force, dt_mooring, progress, meta) -> PlatformIntegrator:
+    """The Python-stepped path: MoorDyn is advanced to each step's predicted state and
+    its loads enter through the external-load hook of the compiled step."""
     from fowtsim.mooring.moordyn_bridge import MoorDynMooring
 
     if model.platform.mooring is None:
         raise ValueError(f"platform {model.platform.name} has no mooring lines for MoorDyn")
-    it = PlatformIntegrator(model, q0, v0, external_force)
-    base = it.external.copy()
-    tensions = np.full((model.n_steps + 1, len(model.platform.mooring.lines)), np.nan)
+    n_steps = model.n_steps
+    base = np.zeros((n_steps + 1, 6)) if external_force is None else \
+        np.array(np.broadcast_to(external_force, (n_steps + 1, 6)), float)
+    y0 = np.zeros(12)
+    y0[:6] = q0
+    if v0 is not None:
+        y0[6:] = v0
+    tensions = np.full((n_steps + 1, len(model.platform.mooring.lines)), np.nan)
     with MoorDynMooring(model.platform.mooring, dt_mooring=dt_mooring) as md:
-        f = md.initialise(it.y[:6], it.y[6:])
-        # the initial derivative must see the mooring too: restart with it included
-        it = PlatformIntegrator(model, q0, v0, base + np.where(np.arange(model.n_steps + 1)[:, None] == 0, f, 0))
+        first = base.copy()
+        first[0] += md.initialise(y0[:6], y0[6:])  # the initial derivative sees the lines
+        it = PlatformIntegrator(model, y0[:6], y0[6:], first)
         tensions[0] = md.fairlead_tensions()
         try:
-            for n in range(model.n_steps):
+            for n in range(n_steps):
                 y_pred = it.predict()
                 f = md.step(y_pred[:6], y_pred[6:], n * model.dt, model.dt)
                 it.step(base[n + 1] + f)
                 tensions[n + 1] = md.fairlead_tensions()
                 if progress is not None and (n + 1) % 200 == 0:
-                    progress(n + 1, model.n_steps)
+                    progress(n + 1, n_steps)
         except SimulationUnstable as exc:
             it.tensions = tensions
-            exc.partial = None
+            exc.partial = _dataset(model, it, it.step_index, meta)
             raise
     it.tensions = tensions
     return it
