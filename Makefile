@@ -27,6 +27,7 @@ test: $(VENV)/.installed
 bench: $(VENV)/.installed
 	$(PY) benchmarks/bench_bemt.py
 	$(PY) benchmarks/bench_platform.py
+	$(PY) benchmarks/bench_wind.py
 
 clean:
 	rm -rf $(VENV) $(OUT)

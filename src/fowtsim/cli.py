@@ -186,5 +186,63 @@ def run(case_file: Path, out_dir: Path) -> None:
         click.echo(f"wrote {f}")
 
 
+@main.command()
+@click.option("--mean", "mean_speed", required=True, type=float, help="Mean hub-height wind speed [m/s].")
+@click.option("--ti", "turbulence_intensity", type=float, default=None,
+              help="Turbulence intensity sigma_u / V [-] (overrides --class).")
+@click.option("--class", "turbulence_class", type=click.Choice(["A+", "A", "B", "C"]), default="B",
+              show_default=True, help="IEC normal turbulence model class.")
+@click.option("--duration", default=600.0, show_default=True, type=float, help="Field duration [s].")
+@click.option("--dt", default=0.05, show_default=True, type=float, help="Time step [s].")
+@click.option("--seed", default=1, show_default=True, type=int, help="Random seed.")
+@click.option("--shear", "shear_exponent", default=0.14, show_default=True, type=float,
+              help="Power-law shear exponent of the mean wind.")
+@click.option("--hub-height", default=150.0, show_default=True, type=float, help="Hub height [m].")
+@click.option("--width", default=260.0, show_default=True, type=float, help="Grid width and height [m].")
+@click.option("--points", "n_points", default=21, show_default=True, type=click.IntRange(2, 200),
+              help="Grid points in y and in z.")
+@click.option("--turbine", "turbine_name", default=DEFAULT_TURBINE, show_default=True,
+              help="Turbine whose rotor defines RAwind (Eq. 33).")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
+              default=Path("results/wind"), show_default=True, help="Output folder.")
+@click.option("--no-plots", is_flag=True, help="Write the field and series only.")
+def wind(mean_speed, turbulence_intensity, turbulence_class, duration, dt, seed, shear_exponent,
+         hub_height, width, n_points, turbine_name, out_dir, no_plots) -> None:
+    """IEC Kaimal turbulent wind: .bts and NetCDF field, HHwind/RAwind series, spectra."""
+    from fowtsim.cases.wind_study import wind_study
+    from fowtsim.io.turbines import load_turbine
+    from fowtsim.wind.field import WindFieldError
+    from fowtsim.wind.turbulence import TurbulenceSpec
+
+    try:
+        spec = TurbulenceSpec(mean_speed=mean_speed, duration=duration, dt=dt, seed=seed,
+                              turbulence_class=turbulence_class, turbulence_intensity=turbulence_intensity,
+                              hub_height=hub_height, width=width, height=width, n_y=n_points, n_z=n_points,
+                              shear_exponent=shear_exponent)
+        rotor = load_turbine(turbine_name).rotor
+    except (*_USER_ERRORS, WindFieldError) as exc:
+        _fail(exc)
+    with click.progressbar(length=1, label="generating", file=sys.stderr) as bar:
+        last = [0]
+
+        def progress(done: int, total: int) -> None:
+            bar.length = total
+            bar.update(done - last[0])
+            last[0] = done
+
+        try:
+            study = wind_study(spec, out_dir, rotor_radius=rotor.tip_radius, hub_radius=rotor.hub_radius,
+                               plots=not no_plots, progress=progress)
+        except (*_USER_ERRORS, WindFieldError) as exc:
+            _fail(exc)
+    hub = study.field.u[:, int(np.argmin(np.abs(study.field.z - hub_height))),
+                        int(np.argmin(np.abs(study.field.y))), 0]
+    click.echo(f"hub: mean {hub.mean():.3f} m/s, TI {hub.std() / hub.mean():.4f} "
+               f"(target {spec.sigma_u / mean_speed:.4f}); HHwind std {study.hub_wind.std():.3f}, "
+               f"RAwind std {study.rotor_average_wind.std():.3f} m/s")
+    for f in study.files:
+        click.echo(f"wrote {f}")
+
+
 if __name__ == "__main__":  # pragma: no cover
     main()

@@ -60,6 +60,9 @@ class WindField:
             raise WindFieldError(f"time step must be positive, got {self.dt}")
         if self.propagation_speed <= 0:
             raise WindFieldError(f"propagation speed must be positive, got {self.propagation_speed}")
+        if not self.u.flags.c_contiguous:
+            object.__setattr__(self, "u", np.ascontiguousarray(self.u))
+        object.__setattr__(self, "_work", {})  # per point count: interpolation work arrays
         for name, c in (("y", y), ("z", z)):
             if c.size >= 2 and not np.allclose(np.diff(c), c[1] - c[0], rtol=1e-6, atol=1e-9):
                 raise WindFieldError(f"{name} grid must be uniform")
@@ -87,10 +90,16 @@ class WindField:
     def sample(self, t: float, points: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """Velocities (n, 3) at time ``t`` and points (n, 3) = (x, y, z) [m]."""
         points = np.ascontiguousarray(points, dtype=float).reshape(-1, 3)
+        n = points.shape[0]
         if out is None:
-            out = np.empty((points.shape[0], 3))
+            out = np.empty((n, 3))
+        work = self._work.get(n)
+        if work is None:
+            work = (np.empty((n, 2), np.int64), np.empty((n, 3)))
+            self._work[n] = work
         sample_field(self.u, self.y[0], _inv_step(self.y), self.z[0], _inv_step(self.z),
-                     1.0 / self.dt, self.propagation_speed, self.periodic, float(t), points, out)
+                     1.0 / self.dt, self.propagation_speed, self.periodic, float(t), points, out,
+                     work[0], work[1])
         return out
 
 
@@ -99,50 +108,66 @@ def _inv_step(c: np.ndarray) -> float:
 
 
 @njit
-def _axis(x, x0, inv_dx, n):
-    """Cell index and weight for a uniform axis, clamped to the end values."""
-    if n == 1:
-        return 0, 0.0
-    s = (x - x0) * inv_dx
-    if s <= 0.0:
-        return 0, 0.0
-    if s >= n - 1:
-        return n - 2, 1.0
-    k = int(s)
-    return k, s - k
+def sample_field(u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, out, offsets, weights):
+    """Compiled interpolation of a full field at points (n, 3) and time ``t``; writes ``out``.
 
-
-@njit
-def sample_field(u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, out):
-    """Compiled interpolation of a full field at points (n, 3) and time ``t``; writes ``out``."""
+    Two passes: the first turns positions into the two corner offsets (time planes i0,
+    i1) and the three weights of every point, branch-free and free of memory gathers, so
+    it vectorises; the second gathers the eight corners of each point for the three
+    components. ``offsets`` (n, 2) int64 and ``weights`` (n, 3) are work arrays.
+    Positions outside the grid are clamped to its edges; a periodic field wraps in time,
+    a non-periodic one holds its first and last planes.
+    """
     nt, nz, ny = u.shape[0], u.shape[1], u.shape[2]
-    for p in range(points.shape[0]):
-        tau = (t - points[p, 0] / speed) * inv_dt
+    flat = u.reshape(-1)  # C-contiguous: components adjacent, then y, z, time
+    row = ny * 3
+    plane = nz * row
+    inv_speed = 1.0 / speed
+    period = float(nt)
+    inv_period = 1.0 / period
+    t_max = nt - 1.0
+    y_max = max(ny - 1.0, 0.0)
+    z_max = max(nz - 1.0, 0.0)
+    dy = 3 if ny > 1 else 0
+    dz = row if nz > 1 else 0
+    n = points.shape[0]
+    for p in range(n):
+        tau = (t - points[p, 0] * inv_speed) * inv_dt
         if periodic:
-            tau = tau % nt
-            i0 = int(tau)
-            wt = tau - i0
-            i1 = (i0 + 1) % nt
+            tau = tau - period * np.floor(tau * inv_period)
         else:
-            if tau <= 0.0:
-                i0, wt = 0, 0.0
-            elif tau >= nt - 1:
-                i0, wt = max(nt - 2, 0), 1.0 if nt > 1 else 0.0
-            else:
-                i0 = int(tau)
-                wt = tau - i0
-            i1 = min(i0 + 1, nt - 1)
-        iy, wy = _axis(points[p, 1], y0, inv_dy, ny)
-        iz, wz = _axis(points[p, 2], z0, inv_dz, nz)
-        iy1 = min(iy + 1, ny - 1)
-        iz1 = min(iz + 1, nz - 1)
+            tau = min(max(tau, 0.0), t_max)
+        sy = min(max((points[p, 1] - y0) * inv_dy, 0.0), y_max)
+        sz = min(max((points[p, 2] - z0) * inv_dz, 0.0), z_max)
+        i0 = min(int(tau), nt - 1)
+        iy = min(int(sy), max(ny - 2, 0))
+        iz = min(int(sz), max(nz - 2, 0))
+        i1 = i0 + 1
+        if i1 >= nt:
+            i1 = 0 if periodic else nt - 1
+        base = iz * row + iy * 3
+        offsets[p, 0] = i0 * plane + base
+        offsets[p, 1] = i1 * plane + base
+        weights[p, 0] = tau - i0
+        weights[p, 1] = sy - iy
+        weights[p, 2] = sz - iz
+    for p in range(n):
+        c0 = offsets[p, 0]
+        c1 = offsets[p, 1]
+        wt = weights[p, 0]
+        wy = weights[p, 1]
+        wz = weights[p, 2]
+        w00 = (1.0 - wz) * (1.0 - wy)
+        w01 = (1.0 - wz) * wy
+        w10 = wz * (1.0 - wy)
+        w11 = wz * wy
+        a = 1.0 - wt
         for k in range(3):
-            acc = 0.0
-            for it, w_t in ((i0, 1.0 - wt), (i1, wt)):
-                plane = ((1.0 - wz) * ((1.0 - wy) * u[it, iz, iy, k] + wy * u[it, iz, iy1, k])
-                         + wz * ((1.0 - wy) * u[it, iz1, iy, k] + wy * u[it, iz1, iy1, k]))
-                acc += w_t * plane
-            out[p, k] = acc
+            lo = (w00 * flat[c0 + k] + w01 * flat[c0 + dy + k]
+                  + w10 * flat[c0 + dz + k] + w11 * flat[c0 + dz + dy + k])
+            hi = (w00 * flat[c1 + k] + w01 * flat[c1 + dy + k]
+                  + w10 * flat[c1 + dz + k] + w11 * flat[c1 + dz + dy + k])
+            out[p, k] = a * lo + wt * hi
 
 
 def steady_field(mean_speed: float, hub_height: float, shear_exponent: float = 0.0,

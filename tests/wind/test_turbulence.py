@@ -1,0 +1,130 @@
+"""IEC Kaimal turbulence: hub mean and intensity, the Kaimal u-spectrum, the IEC
+coherence at two separations, RAwind below HHwind, bad input. Kind: analytical
+(statistical, fixed seeds) and bad input."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fowtsim.post.spectra import coherence, power_spectrum
+from fowtsim.wind.field import WindFieldError, rotor_average_series
+from fowtsim.wind.turbulence import (TurbulenceSpec, generate_turbulence, iec_coherence, kaimal_spectrum,
+                                     ntm_sigma, target_spectra)
+
+V = 15.0
+
+
+def _spec(**kw):
+    base = dict(mean_speed=V, duration=600.0, dt=0.1, turbulence_intensity=0.10, n_y=11, n_z=11)
+    base.update(kw)
+    return TurbulenceSpec(**base)
+
+
+def _hub(field):
+    return field.u[:, field.z.size // 2, field.y.size // 2, :]
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_hub_mean_and_intensity(seed):
+    hub = _hub(generate_turbulence(_spec(seed=seed)))
+    assert hub[:, 0].mean() == pytest.approx(V, rel=0.05)
+    assert hub[:, 0].std() / V == pytest.approx(0.10, rel=0.05)
+    # IEC: sigma_v = 0.8 sigma_u, sigma_w = 0.5 sigma_u
+    assert hub[:, 1].std() == pytest.approx(0.8 * 1.5, rel=0.05)
+    assert hub[:, 2].std() == pytest.approx(0.5 * 1.5, rel=0.05)
+
+
+def test_unscaled_realisations_scatter_around_the_target():
+    ti = [_hub(generate_turbulence(_spec(seed=s, scaling="none")))[:, 0].std() / V for s in range(1, 7)]
+    assert np.mean(ti) == pytest.approx(0.10, rel=0.05)
+
+
+def test_ntm_class_b():
+    assert ntm_sigma(15.0, "B") == pytest.approx(0.14 * (0.75 * 15 + 5.6))
+    assert _spec(turbulence_intensity=None, turbulence_class="B").sigma_u == pytest.approx(2.359)
+
+
+def test_u_spectrum_follows_kaimal():
+    spec = _spec(seed=4, duration=1200.0)
+    field = generate_turbulence(spec)
+    f_t, targets = target_spectra(spec)
+    psd = []
+    for iz in range(0, 11, 2):
+        for iy in range(0, 11, 2):
+            f, s = power_spectrum(field.u[:, iz, iy, 0], spec.dt, 120.0)
+            psd.append(s)
+    s = np.mean(psd, axis=0)
+    target = np.interp(f, f_t, targets[0])
+    for lo, hi in ((0.02, 0.05), (0.05, 0.2), (0.2, 1.0), (1.0, 4.0)):
+        band = (f >= lo) & (f < hi)
+        assert s[band].mean() / target[band].mean() == pytest.approx(1.0, abs=0.2), (lo, hi)
+    # the unscaled IEC Kaimal has the -5/3 slope the target keeps
+    assert np.log(kaimal_spectrum(4.0, 1, 340.2, V) / kaimal_spectrum(2.0, 1, 340.2, V)) / np.log(2) \
+        == pytest.approx(-5 / 3, abs=0.01)
+
+
+@pytest.mark.parametrize("steps", [1, 3])
+def test_u_coherence_follows_iec(steps):
+    spec = _spec(seed=5, duration=1200.0)
+    field = generate_turbulence(spec)
+    sep = steps * (field.y[1] - field.y[0])
+    left = [field.u[:, iz, iy, 0] for iz in range(11) for iy in range(11 - steps)]
+    right = [field.u[:, iz, iy + steps, 0] for iz in range(11) for iy in range(11 - steps)]
+    f, c = coherence(np.array(left), np.array(right), spec.dt, 100.0)
+    target = iec_coherence(f, sep, V, spec.coherence_scale)
+    for f0 in (0.02, 0.05, 0.1):
+        k = int(np.argmin(np.abs(f - f0)))
+        assert c[k] == pytest.approx(target[k], abs=0.05), (sep, f0)
+
+
+def test_rotor_average_fluctuates_less_than_the_hub_point():
+    spec = TurbulenceSpec(mean_speed=V, duration=300.0, dt=0.1, turbulence_intensity=0.10, seed=2)
+    field = generate_turbulence(spec)
+    hh, ra = rotor_average_series(field, 150.0, 3.97, 120.97)
+    assert ra.std() < 0.7 * hh.std()
+    assert ra.mean() == pytest.approx(V * 0.99, rel=0.02)  # shear 0.14 lowers the disk mean slightly
+
+
+@pytest.mark.parametrize("kw, message", [
+    (dict(mean_speed=-3.0), "mean wind speed"),
+    (dict(turbulence_intensity=1.5), "turbulence intensity"),
+    (dict(turbulence_intensity=None, turbulence_class="D"), "turbulence class"),
+    (dict(duration=0.0), "duration"),
+    (dict(hub_height=100.0, height=260.0), "below the ground"),
+    (dict(scaling="exact"), "scaling"),
+])
+def test_bad_turbulence_input(kw, message):
+    with pytest.raises(WindFieldError, match=message):
+        _spec(**kw)
+
+
+def test_grid_that_misses_the_rotor_is_rejected():
+    field = generate_turbulence(_spec(width=100.0, height=100.0, duration=20.0))
+    with pytest.raises(WindFieldError, match="does not cover the rotor"):
+        rotor_average_series(field, 150.0, 3.97, 120.97)
+
+
+def test_wind_command_writes_field_series_and_figures(tmp_path):
+    import xarray as xr
+    from click.testing import CliRunner
+
+    from fowtsim.cli import main
+    from fowtsim.io.turbsim import read_bts
+
+    out = tmp_path / "wind"
+    result = CliRunner().invoke(main, ["wind", "--mean", "12", "--class", "A", "--duration", "60",
+                                       "--dt", "0.1", "--points", "11", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    bts = read_bts(out / "wind.bts")
+    ds = xr.open_dataset(out / "wind.nc")
+    assert bts.u.shape == (600, 11, 11, 3) and ds.u.shape == (600, 11, 11)
+    np.testing.assert_allclose(bts.u[..., 0], ds.u.values, atol=0.01)  # int16 quantisation
+    series = np.loadtxt(out / "wind_series.csv", delimiter=",", skiprows=1)
+    assert series.shape == (600, 3) and series[:, 2].std() < series[:, 1].std()
+    for name in ("fig10a_wind_series.png", "spectra.png", "coherence.png"):
+        assert (out / name).stat().st_size > 10_000
+    bad = CliRunner().invoke(main, ["wind", "--mean", "-5", "--out", str(tmp_path / "bad")])
+    assert bad.exit_code == 2 and "mean wind speed must be positive" in bad.output
+    bad = CliRunner().invoke(main, ["wind", "--mean", "10", "--ti", "1.2", "--out", str(tmp_path / "bad")])
+    assert bad.exit_code == 2 and "turbulence intensity" in bad.output
