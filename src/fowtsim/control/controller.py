@@ -1,0 +1,126 @@
+"""The paper's controller family (Section 2.3, Fig. 4) as one compiled step, and the
+Python interface every controller follows.
+
+One step, every control period dt:
+1. first-order low-pass filters on the wind-speed signal and the hub fore-aft velocity;
+2. the operating-point speed V_op = V_f - relative * x_hub_f (``relative`` = 1: the
+   paper's relative wind speed; 0: the inflow wind of the conventional controller);
+3. the schedule at V_op: reference rotor speed, steady pitch and torque, the PI gains,
+   k_beta and k_tau;
+4. rotor-speed error e = Omega - Omega_ref; PI on pitch above rated and on torque below
+   rated (Eqs. 12-20), blended by a smooth weight over +-0.5 m/s around rated wind; each
+   integrator integrates its weighted error, stops while its actuator is saturated (no
+   wind-up) and, once its loop is wholly inactive, leaks to zero (time constant 5 s);
+5. platform-motion feedback beta_c = k_beta x_hub_f, tau_c = k_tau x_hub_f (Eqs. 21-22);
+6. actuator limits: pitch range and rate, torque range and slew.
+
+Strategies differ only in their parameters (see :mod:`fowtsim.control.strategies`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from fowtsim._numerics import njit
+
+# state slots
+S_WIND, S_XDOT, S_INT_PITCH, S_INT_TORQUE, S_PITCH, S_TORQUE, S_READY = range(7)
+N_STATE = 7
+# parameter slots (scalars)
+(P_DT, P_WIND_FILTER, P_XDOT_FILTER, P_RELATIVE, P_RATED_WIND, P_PITCH_MIN, P_PITCH_MAX,
+ P_PITCH_RATE, P_TORQUE_MAX, P_TORQUE_RATE, P_KBETA_SCALE, P_KTAU_SCALE, P_KBETA_CONST) = range(13)
+N_PARAM = 13
+SWITCH_HALF_WIDTH = 0.5  # m/s around rated wind
+LEAK_TIME = 5.0          # s, decay of the inactive integrator
+
+
+@njit
+def _lookup(x, grid, table, row):
+    n = grid.size
+    if x <= grid[0]:
+        return table[row, 0]
+    if x >= grid[n - 1]:
+        return table[row, n - 1]
+    lo, hi = 0, n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if grid[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    w = (x - grid[lo]) / (grid[hi] - grid[lo])
+    return (1.0 - w) * table[row, lo] + w * table[row, hi]
+
+
+# rows of the packed schedule table
+R_OMEGA, R_PITCH, R_TORQUE, R_PKP, R_PKI, R_TKP, R_TKI, R_KBETA, R_KTAU = range(9)
+
+
+@njit
+def controller_step(omega, wind, x_hub_dot, grid, table, param, state, out):
+    """Advance the controller by one period; writes (pitch [rad], torque [N m], V_op,
+    Omega_ref) into ``out`` (4,) and updates ``state`` (N_STATE,)."""
+    dt = param[P_DT]
+    if state[S_READY] == 0.0:
+        state[S_WIND] = wind
+        state[S_XDOT] = x_hub_dot
+        state[S_READY] = 1.0
+    # 1. filters (exact discretisation of a first-order low pass)
+    a_w = 1.0 - math.exp(-dt * param[P_WIND_FILTER])
+    a_x = 1.0 - math.exp(-dt * param[P_XDOT_FILTER])
+    state[S_WIND] += a_w * (wind - state[S_WIND])
+    state[S_XDOT] += a_x * (x_hub_dot - state[S_XDOT])
+    xdot = state[S_XDOT]
+    # 2-3. operating point and schedule
+    v_op = state[S_WIND] - param[P_RELATIVE] * xdot
+    omega_ref = _lookup(v_op, grid, table, R_OMEGA)
+    pitch_ss = _lookup(v_op, grid, table, R_PITCH)
+    torque_ss = _lookup(v_op, grid, table, R_TORQUE)
+    kp_b = _lookup(v_op, grid, table, R_PKP)
+    ki_b = _lookup(v_op, grid, table, R_PKI)
+    kp_t = _lookup(v_op, grid, table, R_TKP)
+    ki_t = _lookup(v_op, grid, table, R_TKI)
+    k_beta = param[P_KBETA_SCALE] * _lookup(v_op, grid, table, R_KBETA)
+    k_tau = param[P_KTAU_SCALE] * _lookup(v_op, grid, table, R_KTAU)
+    # 4. PI loops with a smooth region switch
+    s = (v_op - param[P_RATED_WIND]) / SWITCH_HALF_WIDTH
+    s = min(max(0.5 * (s + 1.0), 0.0), 1.0)
+    w_pitch = s * s * (3.0 - 2.0 * s)
+    if param[P_KBETA_CONST] > 0.0:
+        k_beta = param[P_KBETA_CONST] * w_pitch
+    err = omega - omega_ref
+    leak = dt / LEAK_TIME
+    pitch_prev = state[S_PITCH]
+    torque_prev = state[S_TORQUE]
+    # pitch loop
+    trial = pitch_ss + w_pitch * (kp_b * err + ki_b * state[S_INT_PITCH]) + k_beta * xdot
+    saturated = (trial >= param[P_PITCH_MAX] and err > 0.0) or (trial <= param[P_PITCH_MIN] and err < 0.0)
+    if not saturated:
+        state[S_INT_PITCH] += w_pitch * err * dt
+    if w_pitch == 0.0:
+        state[S_INT_PITCH] -= leak * state[S_INT_PITCH]
+    pitch = pitch_ss + w_pitch * (kp_b * err + ki_b * state[S_INT_PITCH]) + k_beta * xdot
+    # torque loop
+    w_torque = 1.0 - w_pitch
+    trial = torque_ss + w_torque * (kp_t * err + ki_t * state[S_INT_TORQUE]) + k_tau * xdot
+    saturated = (trial >= param[P_TORQUE_MAX] and err > 0.0) or (trial <= 0.0 and err < 0.0)
+    if not saturated:
+        state[S_INT_TORQUE] += w_torque * err * dt
+    if w_torque == 0.0:
+        state[S_INT_TORQUE] -= leak * state[S_INT_TORQUE]
+    torque = torque_ss + w_torque * (kp_t * err + ki_t * state[S_INT_TORQUE]) + k_tau * xdot
+    # 6. actuator limits
+    pitch = min(max(pitch, param[P_PITCH_MIN]), param[P_PITCH_MAX])
+    step = param[P_PITCH_RATE] * dt
+    pitch = min(max(pitch, pitch_prev - step), pitch_prev + step)
+    torque = min(max(torque, 0.0), param[P_TORQUE_MAX])
+    step = param[P_TORQUE_RATE] * dt
+    torque = min(max(torque, torque_prev - step), torque_prev + step)
+    state[S_PITCH] = pitch
+    state[S_TORQUE] = torque
+    out[0] = pitch
+    out[1] = torque
+    out[2] = v_op
+    out[3] = omega_ref

@@ -1,0 +1,128 @@
+"""The controller schedule (paper Section 2.3, Eqs. 9-31): steady operating points over
+the wind speed, the PI gains of the pitch and torque loops from omega_des and zeta_des,
+and the platform-motion feedback gains k_beta (Eq. 29) and k_tau (Eq. 31).
+
+Gains, from the linearised rotor (Eq. 11): A = (dtau/dOmega)/I_r, B_beta =
+(dtau/dbeta)/I_r, B_tau = -1/I_r;
+pitch (above rated): k_p = -(2 zeta omega + A)/B_beta, k_i = -omega^2/B_beta (Eqs. 16-17);
+torque (below rated): k_p = -(2 zeta omega + A)/B_tau, k_i = -omega^2/B_tau (Eqs. 19-20).
+Near rated, dtau/dbeta -> 0 makes the pitch gains blow up; as the paper does, they are
+replaced there by a straight line fitted to the gains a little further above rated
+(by default: fitted over V_rated + 2..6 m/s, used below V_rated + 2 m/s).
+k_beta is 0 below rated and Eq. (29) above; a 10th-order polynomial fitted to that
+piecewise curve replaces it over V_rated - 1 .. V_rated + 3 m/s so that the gain has no
+jump (Fig. 12). k_tau follows Eq. (31) with the smoothed k_beta.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fowtsim.model.rotor import ModelError
+from fowtsim.model.turbine import Turbine
+
+DEFAULT_PITCH_TUNING = (0.04, 1.0)    # omega_des [rad/s], zeta_des [-] (paper Section 3)
+DEFAULT_TORQUE_TUNING = (0.08, 1.0)
+CONSTANT_K_BETA = np.deg2rad(3.54)    # rad/(m/s), the paper's constant k_beta (Table 3)
+
+
+class ControlError(ModelError):
+    """Controller parameters that cannot work (names the parameter)."""
+
+
+@dataclass(frozen=True, eq=False)
+class ControlSchedule:
+    """Tables over the wind speed (the operating-point signal) for the controller.
+
+    Built by :meth:`from_points` from steady operating points, i.e. objects with the
+    attributes of :class:`fowtsim.aero.operating_points.OperatingPoint` (the aero layer
+    computes them; control does not import it).
+    """
+
+    wind_speed: np.ndarray
+    rotor_speed: np.ndarray
+    pitch: np.ndarray
+    generator_torque: np.ndarray
+    above_rated: np.ndarray
+    pitch_kp: np.ndarray
+    pitch_ki: np.ndarray
+    torque_kp: np.ndarray
+    torque_ki: np.ndarray
+    k_beta_eq29: np.ndarray
+    k_beta: np.ndarray
+    k_tau: np.ndarray
+    rated_wind_speed: float
+    rotor_inertia: float
+    pitch_tuning: tuple[float, float]
+    torque_tuning: tuple[float, float]
+
+    @staticmethod
+    def from_points(turbine: Turbine, points: list, rated_wind_speed: float, *,
+                    pitch_tuning=DEFAULT_PITCH_TUNING, torque_tuning=DEFAULT_TORQUE_TUNING,
+                    near_rated_fit: tuple[float, float] = (2.0, 6.0),
+                    transition: tuple[float, float] = (1.0, 3.0)) -> ControlSchedule:
+        for name, (w, z) in (("pitch", pitch_tuning), ("torque", torque_tuning)):
+            if not w > 0:
+                raise ControlError(f"{name} omega_des must be positive, got {w}")
+            if not z > 0:
+                raise ControlError(f"{name} zeta_des must be positive, got {z}")
+        v = np.array([p.wind_speed for p in points])
+        if np.any(np.diff(v) <= 0):
+            raise ControlError("operating points must have increasing wind speeds")
+        inertia = turbine.rotor_inertia
+        a = np.array([p.dtau_domega for p in points]) / inertia
+        b_beta = np.array([p.dtau_dbeta for p in points]) / inertia
+        above = v > rated_wind_speed + 1e-9
+        w_b, z_b = pitch_tuning
+        with np.errstate(divide="ignore", invalid="ignore"):
+            kp_b = np.where(above, -(2 * z_b * w_b + a) / b_beta, 0.0)
+            ki_b = np.where(above, -w_b**2 / b_beta, 0.0)
+        lo, hi = rated_wind_speed + near_rated_fit[0], rated_wind_speed + near_rated_fit[1]
+        fit = above & (v >= lo) & (v <= hi)
+        if fit.sum() >= 2:
+            near = above & (v < lo)
+            for k in (kp_b, ki_b):
+                line = np.polyfit(v[fit], k[fit], 1)
+                k[near] = np.polyval(line, v[near])
+        w_t, z_t = torque_tuning
+        b_tau = -1.0 / inertia
+        kp_t = np.where(~above, -(2 * z_t * w_t + a) / b_tau, 0.0)
+        ki_t = np.where(~above, -w_t**2 / b_tau, 0.0)
+
+        dthr_cl = np.array([p.dthrust_dv_closed_loop for p in points])
+        dthr_db = np.array([p.dthrust_dbeta for p in points])
+        dtau_cl = np.array([p.dtau_dv_closed_loop for p in points])
+        dtau_db = np.array([p.dtau_dbeta for p in points])
+        k_beta_eq29 = np.where(above, dthr_cl / dthr_db, 0.0)
+        k_beta = k_beta_eq29.copy()
+        band = (v >= rated_wind_speed - transition[0]) & (v <= rated_wind_speed + transition[1])
+        if band.sum() >= 3:
+            # least-squares 10th-order polynomial through the piecewise curve (scaled
+            # abscissa for conditioning), used only over the transition band
+            x = (v - v.mean()) / (v.max() - v.min())
+            poly = np.polyfit(x, k_beta_eq29, min(10, v.size - 1))
+            k_beta[band] = np.polyval(poly, x[band])
+            k_beta = np.where(v < rated_wind_speed - transition[0], 0.0, k_beta)
+        k_tau = -dtau_cl + k_beta * dtau_db
+        return ControlSchedule(
+            wind_speed=v, rotor_speed=np.array([p.rotor_speed for p in points]),
+            pitch=np.array([p.pitch for p in points]),
+            generator_torque=np.array([p.generator_torque for p in points]),
+            above_rated=above, pitch_kp=kp_b, pitch_ki=ki_b, torque_kp=kp_t, torque_ki=ki_t,
+            k_beta_eq29=k_beta_eq29, k_beta=k_beta, k_tau=k_tau,
+            rated_wind_speed=float(rated_wind_speed), rotor_inertia=float(inertia),
+            pitch_tuning=tuple(pitch_tuning), torque_tuning=tuple(torque_tuning))
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """The gain table with units in the names (for CSV output and Fig. 12)."""
+        deg = np.rad2deg(1.0)
+        return {
+            "wind_speed": self.wind_speed, "rotor_speed_rpm": self.rotor_speed * 30 / np.pi,
+            "pitch_deg": self.pitch * deg, "generator_torque_knm": self.generator_torque / 1e3,
+            "pitch_kp_s": self.pitch_kp, "pitch_ki": self.pitch_ki,
+            "torque_kp_nm_s": self.torque_kp, "torque_ki_nm": self.torque_ki,
+            "k_beta_eq29_deg_s_per_m": self.k_beta_eq29 * deg, "k_beta_deg_s_per_m": self.k_beta * deg,
+            "k_tau_nm_s_per_m": self.k_tau,
+        }

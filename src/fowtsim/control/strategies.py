@@ -1,0 +1,126 @@
+"""Named control strategies (paper Table 3 and Section 4.2.4) and the controller interface.
+
+A controller is any object with ``reset(time, rotor_speed, pitch, torque)`` and
+``step(time, rotor_speed, wind_speed, hub_velocity) -> (pitch, torque)`` (SI units, rad);
+:class:`PaperController` is the paper's family, whose compiled step the time loops call
+directly through :meth:`PaperController.packed`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from fowtsim.control import controller as kernel
+from fowtsim.control.schedule import CONSTANT_K_BETA, ControlError, ControlSchedule
+from fowtsim.model.turbine import Turbine
+
+
+@dataclass(frozen=True)
+class StrategyParameters:
+    """Parameters of a strategy; every field can be overridden in a case file.
+
+    ``k_beta``: "none", "constant" (``constant_k_beta`` [rad/(m/s)] above rated) or
+    "scheduled" (Eq. 29); ``k_tau``: whether Eq. (31) is applied. ``relative_wind``: the
+    operating point from the wind signal minus the hub velocity (the paper's choice) or
+    from the inflow wind (the conventional controller). Filters are first-order low-pass
+    corner frequencies [rad/s].
+    """
+
+    name: str
+    pitch_omega: float = 0.04
+    pitch_zeta: float = 1.0
+    torque_omega: float = 0.08
+    torque_zeta: float = 1.0
+    relative_wind: bool = True
+    k_beta: str = "none"
+    constant_k_beta: float = CONSTANT_K_BETA
+    k_tau: bool = False
+    wind_filter: float = 0.5
+    hub_velocity_filter: float = 1.0
+    max_pitch_rate: float | None = None  # rad/s; None: the turbine's (2 deg/s for the IEA 15 MW)
+
+    def __post_init__(self) -> None:
+        if self.k_beta not in ("none", "constant", "scheduled"):
+            raise ControlError(f"k_beta must be none, constant or scheduled, got {self.k_beta!r}")
+        for key in ("pitch_omega", "pitch_zeta", "torque_omega", "torque_zeta", "wind_filter",
+                    "hub_velocity_filter"):
+            if not getattr(self, key) > 0:
+                raise ControlError(f"{key} must be positive, got {getattr(self, key)}")
+        if self.max_pitch_rate is not None and not self.max_pitch_rate > 0:
+            raise ControlError(f"max_pitch_rate must be positive, got {self.max_pitch_rate}")
+
+
+STRATEGIES: dict[str, StrategyParameters] = {
+    "baseline": StrategyParameters("baseline"),
+    "const_kbeta": StrategyParameters("const_kbeta", k_beta="constant"),
+    "modified": StrategyParameters("modified", k_beta="scheduled", k_tau=True),
+    "conventional": StrategyParameters("conventional", pitch_omega=0.3, relative_wind=False),
+    "detuned": StrategyParameters("detuned", pitch_omega=0.2, relative_wind=False),
+}
+
+
+def strategy(name: str, **overrides) -> StrategyParameters:
+    """A named strategy with its parameters overridden."""
+    if name not in STRATEGIES:
+        raise ControlError(f"unknown control strategy {name!r}: give one of {', '.join(STRATEGIES)}")
+    try:
+        return replace(STRATEGIES[name], **overrides)
+    except TypeError as exc:
+        raise ControlError(f"strategy {name}: {exc}") from None
+
+
+class PaperController:
+    """The paper's baseline controller with its platform-motion feedback options."""
+
+    def __init__(self, turbine: Turbine, schedule: ControlSchedule, params: StrategyParameters, dt: float):
+        lim = turbine.limits
+        if not lim.max_pitch > lim.min_pitch:
+            raise ControlError(f"pitch limits reversed: min {np.rad2deg(lim.min_pitch):.2f} deg >= "
+                               f"max {np.rad2deg(lim.max_pitch):.2f} deg")
+        if not dt > 0:
+            raise ControlError(f"control time step must be positive, got {dt}")
+        self.turbine, self.schedule, self.params, self.dt = turbine, schedule, params, dt
+        self.grid = np.ascontiguousarray(schedule.wind_speed, float)
+        table = np.zeros((9, self.grid.size))
+        table[kernel.R_OMEGA] = schedule.rotor_speed
+        table[kernel.R_PITCH] = schedule.pitch
+        table[kernel.R_TORQUE] = schedule.generator_torque
+        table[kernel.R_PKP] = schedule.pitch_kp
+        table[kernel.R_PKI] = schedule.pitch_ki
+        table[kernel.R_TKP] = schedule.torque_kp
+        table[kernel.R_TKI] = schedule.torque_ki
+        table[kernel.R_KBETA] = schedule.k_beta
+        table[kernel.R_KTAU] = schedule.k_tau
+        self.table = table
+        p = np.zeros(kernel.N_PARAM)
+        p[kernel.P_DT] = dt
+        p[kernel.P_WIND_FILTER] = params.wind_filter
+        p[kernel.P_XDOT_FILTER] = params.hub_velocity_filter
+        p[kernel.P_RELATIVE] = 1.0 if params.relative_wind else 0.0
+        p[kernel.P_RATED_WIND] = schedule.rated_wind_speed
+        p[kernel.P_PITCH_MIN] = lim.min_pitch
+        p[kernel.P_PITCH_MAX] = lim.max_pitch
+        p[kernel.P_PITCH_RATE] = params.max_pitch_rate or lim.max_pitch_rate
+        p[kernel.P_TORQUE_MAX] = min(lim.max_generator_torque, lim.rated_generator_torque)
+        p[kernel.P_TORQUE_RATE] = lim.max_torque_rate
+        p[kernel.P_KBETA_SCALE] = 1.0 if params.k_beta == "scheduled" else 0.0
+        p[kernel.P_KTAU_SCALE] = 1.0 if params.k_tau else 0.0
+        p[kernel.P_KBETA_CONST] = params.constant_k_beta if params.k_beta == "constant" else 0.0
+        self.param = p
+        self.state = np.zeros(kernel.N_STATE)
+        self.out = np.zeros(4)
+
+    def reset(self, time: float, rotor_speed: float, pitch: float, torque: float) -> None:
+        self.state[:] = 0.0
+        self.state[kernel.S_PITCH] = pitch
+        self.state[kernel.S_TORQUE] = torque
+
+    def step(self, time: float, rotor_speed: float, wind_speed: float, hub_velocity: float = 0.0):
+        kernel.controller_step(rotor_speed, wind_speed, hub_velocity, self.grid, self.table, self.param,
+                               self.state, self.out)
+        return float(self.out[0]), float(self.out[1])
+
+    def packed(self) -> tuple:
+        return self.grid, self.table, self.param, self.state

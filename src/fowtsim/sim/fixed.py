@@ -1,0 +1,160 @@
+"""The bottom-fixed turbine in the time domain: the rotor equation (Eq. 9) with the BEMT
+over the N_r x N_theta disk, the wind field and the paper's controller, in one compiled
+loop.
+
+Each step t_n: wind at the sector points (frozen field, tilted coned rotor on a fixed
+tower), the BEMT at (Omega_n, beta_n) gives thrust and aerodynamic torque; the
+controller turns (Omega_n, wind signal) into the commands held over the next step;
+Omega is advanced with Adams-Bashforth 2 (one BEMT solve per step: the rotor time
+constant, I_r / |dtau/dOmega| of tens of seconds, is far longer than the step). The wind
+signal is the hub-point wind (HHwind) or the disk average of Eq. (33) over the same
+sectors (RAwind; sector radii along the coned blade, area weights r_i dr dtheta).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import xarray as xr
+
+from fowtsim._numerics import njit
+from fowtsim.aero.rotor import BemtState, RotorDisk, disk_loads_kernel
+from fowtsim.aero.steady import shaft_to_inertial
+from fowtsim.control import controller as ck
+from fowtsim.control.strategies import PaperController
+from fowtsim.model.turbine import Turbine
+from fowtsim.wind.field import WindField, _inv_step, sample_field
+
+WIND_SIGNALS = ("hub", "rotor_average")
+
+FIXED_CHANNELS = (  # name, units, long name, scale from SI
+    ("RotSpeed", "rpm", "rotor speed", 30.0 / np.pi),
+    ("BldPitch1", "deg", "blade pitch", 180.0 / np.pi),
+    ("GenTq", "kN m", "generator torque", 1e-3),
+    ("GenPwr", "kW", "generator power", 1e-3),
+    ("RotThrust", "kN", "rotor thrust", 1e-3),
+    ("RotTorq", "kN m", "aerodynamic rotor torque", 1e-3),
+    ("Wind1VelX", "m/s", "hub-height wind (HHwind)", 1.0),
+    ("RAwind", "m/s", "rotor-disk-averaged wind (Eq. 33)", 1.0),
+    ("WindOp", "m/s", "filtered operating-point wind of the controller", 1.0),
+)
+
+
+@njit
+def fixed_loop(n_steps, dt, omega0, inertia, gear, efficiency, hub_signal_weight, wind_u, y0, inv_dy,
+               z0, inv_dz, inv_dt, speed, periodic, points, hub_point, rot, area_w,
+               r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s, n_blades, rho, cl, cd, alpha0,
+               inv_dalpha, phi_state, slope_state, sectors, work, grid, table, param, cstate, out):
+    n_r, n_t = phi_state.shape
+    n_pts = points.shape[0]
+    wind_in = np.empty((n_pts, 3))
+    hub_wind = np.empty((1, 3))
+    offsets = np.empty((n_pts, 2), np.int64)
+    weights = np.empty((n_pts, 3))
+    hub_off = np.empty((1, 2), np.int64)
+    hub_w = np.empty((1, 3))
+    wind_shaft = np.empty((n_r, n_t, 3))
+    hub = np.zeros(6)
+    cmd = np.zeros(4)
+    omega = omega0
+    f_prev = 0.0
+    warm = False
+    for n in range(n_steps + 1):
+        t = n * dt
+        sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, wind_in,
+                     offsets, weights)
+        sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, hub_point, hub_wind,
+                     hub_off, hub_w)
+        ra = 0.0
+        for p in range(n_pts):
+            ra += area_w[p] * wind_in[p, 0]
+            i = p // n_t
+            j = p - i * n_t
+            for k in range(3):
+                wind_shaft[i, j, k] = (rot[0, k] * wind_in[p, 0] + rot[1, k] * wind_in[p, 1]
+                                       + rot[2, k] * wind_in[p, 2])
+        pitch = cstate[ck.S_PITCH]
+        torque = cstate[ck.S_TORQUE]
+        disk_loads_kernel(wind_shaft, omega, pitch, r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t,
+                          e_s, n_blades, rho, cl, cd, alpha0, inv_dalpha, phi_state, slope_state, warm,
+                          sectors, work, hub)
+        warm = True
+        signal = hub_signal_weight * hub_wind[0, 0] + (1.0 - hub_signal_weight) * ra
+        out[n, 0] = omega
+        out[n, 1] = pitch
+        out[n, 2] = torque
+        out[n, 3] = efficiency * torque * gear * omega
+        out[n, 4] = hub[0]
+        out[n, 5] = hub[3]
+        out[n, 6] = hub_wind[0, 0]
+        out[n, 7] = ra
+        if not np.isfinite(hub[3]) or not (omega > 0.0) or omega > 10.0:
+            return n
+        # the controller sees this step's measurements; its commands act from the next step
+        ck.controller_step(omega, signal, 0.0, grid, table, param, cstate, cmd)
+        out[n, 8] = cmd[2]
+        f = (hub[3] - gear * torque) / inertia
+        if n == 0:
+            omega_next = omega + dt * f
+        else:
+            omega_next = omega + dt * (1.5 * f - 0.5 * f_prev)
+        f_prev = f
+        omega = omega_next
+    return n_steps + 1
+
+
+@dataclass
+class FixedTurbine:
+    """A bottom-fixed turbine, its wind and its controller, ready to run."""
+
+    turbine: Turbine
+    disk: RotorDisk
+    wind: WindField
+    controller: PaperController
+    dt: float
+    wind_signal: str = "rotor_average"
+
+    def __post_init__(self) -> None:
+        if self.wind_signal not in WIND_SIGNALS:
+            raise ValueError(f"wind signal must be one of {WIND_SIGNALS}, got {self.wind_signal!r}")
+        rotor = self.turbine.rotor
+        self.wind.check_covers(0.0, rotor.hub_height, rotor.tip_radius)
+        rot = shaft_to_inertial(rotor.shaft_tilt)
+        apex = np.array([rotor.apex_offset[0], 0.0, rotor.hub_height])
+        pos = self.disk.sector_positions() @ rot.T + apex  # (N_r, N_theta, 3) inertial
+        self.points = np.ascontiguousarray(pos.reshape(-1, 3))
+        self.hub_point = apex[None, :].copy()
+        self.rotation = rot
+        w = np.outer(self.disk.r * self.disk.dr, np.full(self.disk.n_azimuth, 2 * np.pi / self.disk.n_azimuth))
+        self.area_weights = (w / w.sum()).ravel()
+
+    def run(self, duration: float, rotor_speed: float, pitch: float, torque: float) -> xr.Dataset:
+        """Simulate ``duration`` seconds from the given initial rotor speed [rad/s], pitch
+        [rad] and generator torque [N m]. Raises RuntimeError on a runaway rotor."""
+        n_steps = int(round(duration / self.dt))
+        out = np.full((n_steps + 1, 9), np.nan)
+        d, rotor, f = self.disk, self.turbine.rotor, self.wind
+        state = BemtState.empty(d)
+        self.controller.reset(0.0, rotor_speed, pitch, torque)
+        grid, table, param, cstate = self.controller.packed()
+        drive = self.turbine.drivetrain
+        done = fixed_loop(
+            n_steps, self.dt, float(rotor_speed), self.turbine.rotor_inertia, drive.gearbox_ratio,
+            drive.generator_efficiency, 1.0 if self.wind_signal == "hub" else 0.0,
+            f.u, f.y[0], _inv_step(f.y), f.z[0], _inv_step(f.z), 1.0 / f.dt, f.propagation_speed, f.periodic,
+            self.points, self.hub_point, self.rotation, self.area_weights,
+            d.r, d.dr, d.chord, d.twist, d.sigma_p, d.c_tip, d.c_hub, d.e_n, d.e_t, d.e_s,
+            float(rotor.n_blades), rotor.air_density, d.polars.cl, d.polars.cd, d.polars.alpha0,
+            d.polars.inv_dalpha, state.phi, state.slope, state.sectors, state.work,
+            grid, table, param, cstate, out)
+        t = np.arange(n_steps + 1) * self.dt
+        if done < n_steps + 1:
+            raise RuntimeError(f"rotor run away or non-finite loads at t = {done * self.dt:.2f} s "
+                               f"(rotor speed {out[done, 0]:.4f} rad/s)")
+        data = {name: (("time",), out[:, k] * scale, {"units": units, "long_name": long})
+                for k, (name, units, long, scale) in enumerate(FIXED_CHANNELS)}
+        ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})})
+        ds.attrs.update(turbine=self.turbine.name, strategy=self.controller.params.name,
+                        wind_signal=self.wind_signal, dt=self.dt, n_radial=d.n_radial, n_azimuth=d.n_azimuth)
+        return ds

@@ -1,0 +1,99 @@
+"""Controller schedule and the bottom-fixed turbine in steady wind: the gains give the
+designed closed-loop poles of the linear rotor model (analytical), k_beta of Eq. (29)
+cancels the closed-loop aerodynamic damping (analytical), the closed loop settles to the
+steady schedule (paper Section 4.1.1) and never exceeds the actuator limits; bad
+parameters are rejected."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fowtsim.aero.operating_points import OperatingSchedule
+from fowtsim.aero.rotor import RotorDisk
+from fowtsim.aero.steady import SteadyRotor
+from fowtsim.control.schedule import ControlError, ControlSchedule
+from fowtsim.control.strategies import PaperController, strategy
+from fowtsim.model.rotor import ModelError
+from fowtsim.model.turbine import OperatingLimits
+from fowtsim.sim.fixed import FixedTurbine
+from fowtsim.wind.field import steady_field
+
+
+@pytest.fixture(scope="module")
+def setup(iea15):
+    disk = RotorDisk.from_rotor(iea15.rotor, 50, 36)
+    schedule = OperatingSchedule(iea15, SteadyRotor(disk))
+    points = schedule.table(np.arange(3.0, 25.01, 0.5))
+    return disk, schedule, points, ControlSchedule.from_points(iea15, points, schedule.rated_wind_speed)
+
+
+def test_gains_place_the_designed_poles(iea15, setup):
+    _, _, points, cs = setup
+    inertia = iea15.rotor_inertia
+    w_b, z_b = cs.pitch_tuning
+    w_t, z_t = cs.torque_tuning
+    for p, kp_b, ki_b, kp_t, ki_t, above in zip(points, cs.pitch_kp, cs.pitch_ki, cs.torque_kp,
+                                                cs.torque_ki, cs.above_rated):
+        a = p.dtau_domega / inertia
+        if above and p.wind_speed >= cs.rated_wind_speed + 2.0:
+            b = p.dtau_dbeta / inertia
+            # Eq. (15): s^2 - (A + B kp) s - B ki = s^2 + 2 zeta w s + w^2
+            assert -(a + b * kp_b) == pytest.approx(2 * z_b * w_b, rel=1e-9)
+            assert -b * ki_b == pytest.approx(w_b**2, rel=1e-9)
+        elif not above:
+            b = -1.0 / inertia
+            assert -(a + b * kp_t) == pytest.approx(2 * z_t * w_t, rel=1e-9)
+            assert -b * ki_t == pytest.approx(w_t**2, rel=1e-9)
+
+
+def test_k_beta_cancels_the_closed_loop_aerodynamic_damping(setup):
+    _, _, points, cs = setup
+    for p, kb, above in zip(points, cs.k_beta_eq29, cs.above_rated):
+        c_aero = p.dthrust_dv_closed_loop - kb * p.dthrust_dbeta  # Eq. (28)
+        if above:
+            assert p.dthrust_dv_closed_loop < 0 and kb > 0  # negative damping, positive gain
+            assert c_aero == pytest.approx(0.0, abs=1e-6 * abs(p.dthrust_dv_closed_loop))
+        else:
+            assert kb == 0.0 and c_aero > 0  # below rated the thrust damps by itself
+    # away from the transition the smoothed gain is Eq. (29) itself, and it is continuous
+    far = cs.wind_speed > cs.rated_wind_speed + 3.0
+    np.testing.assert_allclose(cs.k_beta[far], cs.k_beta_eq29[far])
+    assert np.max(np.abs(np.diff(cs.k_beta))) < 0.5 * np.max(np.abs(cs.k_beta_eq29))
+
+
+@pytest.mark.parametrize("wind", [5.0, 8.0, 10.59, 12.0, 16.0, 20.0, 25.0])
+def test_closed_loop_settles_to_the_schedule(iea15, setup, wind):
+    disk, schedule, _, cs = setup
+    op = schedule.operating_point(wind)
+    dt = 0.1
+    turbine = FixedTurbine(iea15, disk, steady_field(wind, iea15.rotor.hub_height, 0.0, duration=1.0),
+                           PaperController(iea15, cs, strategy("baseline"), dt), dt, "hub")
+    ds = turbine.run(600.0, 0.97 * op.rotor_speed, op.pitch, op.generator_torque)
+    end = ds.sel(time=slice(580.0, None)).mean()
+    assert float(end.RotSpeed) == pytest.approx(op.rotor_speed * 30 / np.pi, rel=0.005)
+    assert float(end.GenPwr) == pytest.approx(op.electrical_power / 1e3, rel=0.01)
+    assert float(end.BldPitch1) == pytest.approx(np.rad2deg(op.pitch), abs=0.2)
+    # limits never exceeded
+    lim = iea15.limits
+    pitch = np.deg2rad(ds.BldPitch1.values)
+    torque = ds.GenTq.values * 1e3
+    assert pitch.min() >= lim.min_pitch - 1e-12 and pitch.max() <= lim.max_pitch + 1e-12
+    assert np.abs(np.diff(pitch)).max() <= lim.max_pitch_rate * dt * (1 + 1e-9)
+    assert torque.max() <= lim.rated_generator_torque * (1 + 1e-9) and torque.min() >= 0
+    assert np.abs(np.diff(torque)).max() <= lim.max_torque_rate * dt * (1 + 1e-9)
+
+
+def test_bad_controller_parameters(iea15, setup):
+    _, _, points, cs = setup
+    with pytest.raises(ControlError, match="pitch_omega must be positive"):
+        strategy("baseline", pitch_omega=-0.04)
+    with pytest.raises(ControlError, match="unknown control strategy"):
+        strategy("fuzzy")
+    with pytest.raises(ControlError, match="omega_des must be positive"):
+        ControlSchedule.from_points(iea15, points, cs.rated_wind_speed, pitch_tuning=(-0.1, 1.0))
+    lim = iea15.limits
+    with pytest.raises(ModelError, match="min_pitch .* must be below max_pitch"):
+        OperatingLimits(**{**lim.__dict__, "min_pitch": lim.max_pitch, "max_pitch": lim.min_pitch})
+    with pytest.raises(ControlError, match="control time step"):
+        PaperController(iea15, cs, strategy("baseline"), 0.0)
