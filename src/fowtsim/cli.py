@@ -244,5 +244,30 @@ def wind(mean_speed, turbulence_intensity, turbulence_class, duration, dt, seed,
         click.echo(f"wrote {f}")
 
 
+@main.command()
+@click.option("--turbine", "turbine_name", default=DEFAULT_TURBINE, show_default=True,
+              help="Built-in turbine name, an OpenFAST .fst file or a windIO .yaml file.")
+@click.option("--plot-gains", is_flag=True, help="Draw Fig. 12 (k_beta, k_tau, PI gains).")
+@click.option("--pitch-omega", default=0.04, show_default=True, type=float, help="Pitch loop omega_des [rad/s].")
+@click.option("--pitch-zeta", default=1.0, show_default=True, type=float, help="Pitch loop zeta_des [-].")
+@click.option("--torque-omega", default=0.08, show_default=True, type=float, help="Torque loop omega_des [rad/s].")
+@click.option("--torque-zeta", default=1.0, show_default=True, type=float, help="Torque loop zeta_des [-].")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
+              default=Path("results/control"), show_default=True, help="Output folder.")
+def control(turbine_name, plot_gains, pitch_omega, pitch_zeta, torque_omega, torque_zeta, out_dir) -> None:
+    """Controller schedule and gains (Eqs. 16-20, 29, 31); writes control_gains.csv."""
+    from fowtsim.cases.control_study import gain_study
+    from fowtsim.control.schedule import ControlError
+    from fowtsim.io.turbines import load_turbine
+
+    try:
+        files = gain_study(load_turbine(turbine_name), out_dir, plots=plot_gains,
+                           pitch_tuning=(pitch_omega, pitch_zeta), torque_tuning=(torque_omega, torque_zeta))
+    except (*_USER_ERRORS, ControlError) as exc:
+        _fail(exc)
+    for f in files:
+        click.echo(f"wrote {f}")
+
+
 if __name__ == "__main__":  # pragma: no cover
     main()

@@ -97,3 +97,25 @@ def test_bad_controller_parameters(iea15, setup):
         OperatingLimits(**{**lim.__dict__, "min_pitch": lim.max_pitch, "max_pitch": lim.min_pitch})
     with pytest.raises(ControlError, match="control time step"):
         PaperController(iea15, cs, strategy("baseline"), 0.0)
+
+
+def test_rotor_average_wind_control_fluctuates_less_than_hub_wind_control(iea15, setup):
+    """The paper's Figs. 10-11 claim at 15 m/s, TI 10 %, one seed for both runs."""
+    from fowtsim.wind.turbulence import TurbulenceSpec, generate_turbulence
+
+    disk, schedule, _, cs = setup
+    dt = 0.1
+    field = generate_turbulence(TurbulenceSpec(mean_speed=15.0, duration=300.0, dt=dt,
+                                               turbulence_intensity=0.10, seed=1))
+    op = schedule.operating_point(15.0)
+    stats = {}
+    for signal in ("hub", "rotor_average"):
+        turbine = FixedTurbine(iea15, disk, field, PaperController(iea15, cs, strategy("baseline"), dt), dt, signal)
+        ds = turbine.run(300.0, op.rotor_speed, op.pitch, op.generator_torque).sel(time=slice(50.0, None))
+        stats[signal] = (float(ds.RotSpeed.std()), float(ds.RotThrust.std()))
+        lim = iea15.limits
+        pitch = np.deg2rad(ds.BldPitch1.values)
+        assert np.abs(np.diff(pitch)).max() <= lim.max_pitch_rate * dt * (1 + 1e-9)
+        assert pitch.min() >= lim.min_pitch - 1e-12 and pitch.max() <= lim.max_pitch + 1e-12
+    assert stats["rotor_average"][0] < stats["hub"][0]
+    assert stats["rotor_average"][1] < stats["hub"][1]

@@ -9,9 +9,12 @@ torque (below rated): k_p = -(2 zeta omega + A)/B_tau, k_i = -omega^2/B_tau (Eqs
 Near rated, dtau/dbeta -> 0 makes the pitch gains blow up; as the paper does, they are
 replaced there by a straight line fitted to the gains a little further above rated
 (by default: fitted over V_rated + 2..6 m/s, used below V_rated + 2 m/s).
-k_beta is 0 below rated and Eq. (29) above; a 10th-order polynomial fitted to that
-piecewise curve replaces it over V_rated - 1 .. V_rated + 3 m/s so that the gain has no
-jump (Fig. 12). k_tau follows Eq. (31) with the smoothed k_beta.
+k_beta is 0 below rated and Eq. (29) above. Eq. (29) is singular just above rated (at
+fine pitch dtau/dbeta -> 0, so the schedule's dbeta/dV and with it dF/dV blow up); over
+V_rated .. V_rated + 1.5 m/s the gain follows a 10th-order polynomial fitted to 0 below
+rated and to Eq. (29) blended in with a smoothstep weight above, so it has no jump
+(Fig. 12; the paper names the polynomial order, not its construction). k_tau follows
+Eq. (31) with this k_beta.
 """
 
 from __future__ import annotations
@@ -62,7 +65,9 @@ class ControlSchedule:
     def from_points(turbine: Turbine, points: list, rated_wind_speed: float, *,
                     pitch_tuning=DEFAULT_PITCH_TUNING, torque_tuning=DEFAULT_TORQUE_TUNING,
                     near_rated_fit: tuple[float, float] = (2.0, 6.0),
-                    transition: tuple[float, float] = (1.0, 3.0)) -> ControlSchedule:
+                    transition: tuple[float, float] = (1.0, 1.5)) -> ControlSchedule:
+        """``transition`` = (fit support below rated beyond 1 m/s, width of the blended
+        band above rated) [m/s]."""
         for name, (w, z) in (("pitch", pitch_tuning), ("torque", torque_tuning)):
             if not w > 0:
                 raise ControlError(f"{name} omega_des must be positive, got {w}")
@@ -97,14 +102,21 @@ class ControlSchedule:
         dtau_db = np.array([p.dtau_dbeta for p in points])
         k_beta_eq29 = np.where(above, dthr_cl / dthr_db, 0.0)
         k_beta = k_beta_eq29.copy()
-        band = (v >= rated_wind_speed - transition[0]) & (v <= rated_wind_speed + transition[1])
-        if band.sum() >= 3:
-            # least-squares 10th-order polynomial through the piecewise curve (scaled
-            # abscissa for conditioning), used only over the transition band
-            x = (v - v.mean()) / (v.max() - v.min())
-            poly = np.polyfit(x, k_beta_eq29, min(10, v.size - 1))
-            k_beta[band] = np.polyval(poly, x[band])
-            k_beta = np.where(v < rated_wind_speed - transition[0], 0.0, k_beta)
+        width = transition[1]
+        x = np.clip((v - rated_wind_speed) / width, 0.0, 1.0)
+        # 0 up to rated, Eq. (29) from rated + width, a smooth blend between (its weight
+        # vanishes at rated, where Eq. 29 is singular); a 10th-order polynomial through
+        # that curve is the transition used over the band
+        target = np.where(above, x * x * (3.0 - 2.0 * x) * k_beta_eq29, 0.0)
+        support = (v >= rated_wind_speed - transition[0] - 1.0) & (v <= rated_wind_speed + width + 3.0)
+        band = above & (v < rated_wind_speed + width)
+        if band.any():
+            if support.sum() > 10:
+                xs = (v - rated_wind_speed) / width
+                poly = np.polyfit(xs[support], target[support], 10)
+                k_beta[band] = np.maximum(np.polyval(poly, xs[band]), 0.0)
+            else:
+                k_beta[band] = target[band]
         k_tau = -dtau_cl + k_beta * dtau_db
         return ControlSchedule(
             wind_speed=v, rotor_speed=np.array([p.rotor_speed for p in points]),
