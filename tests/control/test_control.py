@@ -119,3 +119,81 @@ def test_rotor_average_wind_control_fluctuates_less_than_hub_wind_control(iea15,
         assert pitch.min() >= lim.min_pitch - 1e-12 and pitch.max() <= lim.max_pitch + 1e-12
     assert stats["rotor_average"][0] < stats["hub"][0]
     assert stats["rotor_average"][1] < stats["hub"][1]
+
+
+def test_rosco_in_the_loop_holds_rated_speed_at_12_mps(iea15, setup):
+    from fowtsim.control.rosco_bridge import RoscoController
+    from fowtsim.io.turbines import umaine_semi_dir
+
+    disk, schedule, _, _ = setup
+    op = schedule.operating_point(12.0)
+    dt = 0.05
+    rosco = RoscoController(umaine_semi_dir() / "IEA-15-240-RWT-UMaineSemi_DISCON.IN", dt,
+                            iea15.drivetrain.gearbox_ratio, iea15.drivetrain.generator_efficiency)
+    try:
+        turbine = FixedTurbine(iea15, disk, steady_field(12.0, iea15.rotor.hub_height, 0.0, duration=1.0),
+                               rosco, dt, "hub")
+        ds = turbine.run(150.0, 0.95 * op.rotor_speed, 0.5 * op.pitch, op.generator_torque)
+    finally:
+        rosco.close()
+    assert ds.attrs["strategy"] == "rosco"
+    end = ds.sel(time=slice(100.0, None))
+    assert float(end.RotSpeed.mean()) == pytest.approx(iea15.limits.rated_rotor_speed * 30 / np.pi, rel=0.02)
+    assert float(end.GenPwr.mean()) == pytest.approx(15000.0, rel=0.02)
+
+
+def test_missing_discon_is_a_clear_error(tmp_path):
+    from fowtsim.control.rosco_bridge import RoscoController
+
+    with pytest.raises(ControlError, match="DISCON.IN not found"):
+        RoscoController(tmp_path / "nope" / "DISCON.IN", 0.05)
+
+
+class _HoldSchedule:
+    """A user controller: the steady schedule's pitch and torque, no feedback."""
+
+    def __init__(self, pitch, torque):
+        self.pitch, self.torque, self.calls = pitch, torque, 0
+
+    def reset(self, time, rotor_speed, pitch, torque):
+        self.calls = 0
+
+    def step(self, time, rotor_speed, wind_speed, hub_velocity=0.0):
+        self.calls += 1
+        return self.pitch, self.torque
+
+
+def test_a_user_controller_runs_through_the_same_interface(iea15, setup):
+    disk, schedule, _, _ = setup
+    op = schedule.operating_point(16.0)
+    user = _HoldSchedule(op.pitch, op.generator_torque)
+    turbine = FixedTurbine(iea15, disk, steady_field(16.0, iea15.rotor.hub_height, 0.0, duration=1.0), user,
+                           0.1, "hub")
+    ds = turbine.run(30.0, op.rotor_speed, op.pitch, op.generator_torque)
+    assert user.calls == 301
+    # open loop at the schedule's own equilibrium: the rotor stays there
+    assert float(ds.RotSpeed[-1]) == pytest.approx(op.rotor_speed * 30 / np.pi, rel=1e-3)
+
+
+def test_pitch_loop_rotor_speed_response_has_the_designed_dynamics(iea15, setup):
+    """Above rated, a rotor-speed disturbance decays as the designed critically damped
+    second-order system (Eq. 15): with zeta = 1 the error crosses zero at t = 1/omega and
+    has its extreme, -e0 exp(-2), at t = 2/omega. The operating point is frozen (the
+    filtered wind equals the steady wind), so the PI loop alone acts."""
+    disk, schedule, _, cs = setup
+    wind = 16.0
+    op = schedule.operating_point(wind)
+    dt = 0.1
+    w_des = cs.pitch_tuning[0]
+    turbine = FixedTurbine(iea15, disk, steady_field(wind, iea15.rotor.hub_height, 0.0, duration=1.0),
+                           PaperController(iea15, cs, strategy("baseline", max_pitch_rate=np.deg2rad(8.0)), dt),
+                           dt, "hub")
+    e0 = 0.01 * op.rotor_speed
+    ds = turbine.run(160.0, op.rotor_speed + e0, op.pitch, op.generator_torque)
+    err = ds.RotSpeed.values * np.pi / 30 - op.rotor_speed
+    t = ds.time.values
+    crossing = t[np.nonzero(np.diff(np.sign(err)) != 0)[0][0]]
+    k = int(np.argmin(err))
+    assert crossing == pytest.approx(1.0 / w_des, rel=0.15)
+    assert t[k] == pytest.approx(2.0 / w_des, rel=0.15)
+    assert err[k] == pytest.approx(-e0 * np.exp(-2.0), rel=0.15)

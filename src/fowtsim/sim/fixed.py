@@ -42,66 +42,70 @@ FIXED_CHANNELS = (  # name, units, long name, scale from SI
 
 
 @njit
-def fixed_loop(n_steps, dt, omega0, inertia, gear, efficiency, hub_signal_weight, wind_u, y0, inv_dy,
-               z0, inv_dz, inv_dt, speed, periodic, points, hub_point, rot, area_w,
-               r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s, n_blades, rho, cl, cd, alpha0,
-               inv_dalpha, phi_state, slope_state, sectors, work, grid, table, param, cstate, out):
-    n_r, n_t = phi_state.shape
-    n_pts = points.shape[0]
-    wind_in = np.empty((n_pts, 3))
-    hub_wind = np.empty((1, 3))
-    offsets = np.empty((n_pts, 2), np.int64)
-    weights = np.empty((n_pts, 3))
-    hub_off = np.empty((1, 2), np.int64)
-    hub_w = np.empty((1, 3))
-    wind_shaft = np.empty((n_r, n_t, 3))
-    hub = np.zeros(6)
+def fixed_aero_step(t, omega, pitch, wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, points,
+                    hub_point, rot, area_w, r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s,
+                    n_blades, rho, cl, cd, alpha0, inv_dalpha, phi_state, slope_state, warm, sectors, work,
+                    wind_in, offsets, weights, hub_wind, hub_off, hub_w, wind_shaft, hub):
+    """Wind at the sectors and the hub at time t, then the BEMT at (omega, pitch): writes
+    the hub loads ``hub`` (6,) and returns (hub-point u, disk-averaged u)."""
+    n_t = phi_state.shape[1]
+    sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, wind_in, offsets, weights)
+    sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, hub_point, hub_wind, hub_off, hub_w)
+    ra = 0.0
+    for p in range(points.shape[0]):
+        ra += area_w[p] * wind_in[p, 0]
+        i = p // n_t
+        j = p - i * n_t
+        for k in range(3):
+            wind_shaft[i, j, k] = rot[0, k] * wind_in[p, 0] + rot[1, k] * wind_in[p, 1] + rot[2, k] * wind_in[p, 2]
+    disk_loads_kernel(wind_shaft, omega, pitch, r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s,
+                      n_blades, rho, cl, cd, alpha0, inv_dalpha, phi_state, slope_state, warm, sectors, work, hub)
+    return hub_wind[0, 0], ra
+
+
+@njit
+def fixed_loop(n_steps, dt, omega0, inertia, gear, efficiency, hub_signal_weight, aero, work_arrays,
+               grid, table, param, cstate, out):
+    """The compiled loop with the paper's controller; ``aero`` and ``work_arrays`` are the
+    packed arguments of :func:`fixed_aero_step`. Returns the number of steps recorded."""
     cmd = np.zeros(4)
     omega = omega0
     f_prev = 0.0
-    warm = False
+    hub = work_arrays[-1]
     for n in range(n_steps + 1):
-        t = n * dt
-        sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, wind_in,
-                     offsets, weights)
-        sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, hub_point, hub_wind,
-                     hub_off, hub_w)
-        ra = 0.0
-        for p in range(n_pts):
-            ra += area_w[p] * wind_in[p, 0]
-            i = p // n_t
-            j = p - i * n_t
-            for k in range(3):
-                wind_shaft[i, j, k] = (rot[0, k] * wind_in[p, 0] + rot[1, k] * wind_in[p, 1]
-                                       + rot[2, k] * wind_in[p, 2])
         pitch = cstate[ck.S_PITCH]
         torque = cstate[ck.S_TORQUE]
-        disk_loads_kernel(wind_shaft, omega, pitch, r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t,
-                          e_s, n_blades, rho, cl, cd, alpha0, inv_dalpha, phi_state, slope_state, warm,
-                          sectors, work, hub)
-        warm = True
-        signal = hub_signal_weight * hub_wind[0, 0] + (1.0 - hub_signal_weight) * ra
-        out[n, 0] = omega
-        out[n, 1] = pitch
-        out[n, 2] = torque
-        out[n, 3] = efficiency * torque * gear * omega
-        out[n, 4] = hub[0]
-        out[n, 5] = hub[3]
-        out[n, 6] = hub_wind[0, 0]
-        out[n, 7] = ra
+        hh, ra = fixed_aero_step(n * dt, omega, pitch, *aero, n > 0, *work_arrays)
+        signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
+        _record(out, n, omega, pitch, torque, efficiency, gear, hub, hh, ra)
         if not np.isfinite(hub[3]) or not (omega > 0.0) or omega > 10.0:
             return n
         # the controller sees this step's measurements; its commands act from the next step
         ck.controller_step(omega, signal, 0.0, grid, table, param, cstate, cmd)
         out[n, 8] = cmd[2]
         f = (hub[3] - gear * torque) / inertia
-        if n == 0:
-            omega_next = omega + dt * f
-        else:
-            omega_next = omega + dt * (1.5 * f - 0.5 * f_prev)
-        f_prev = f
-        omega = omega_next
+        omega, f_prev = _advance(omega, f, f_prev, dt, n)
     return n_steps + 1
+
+
+@njit
+def _record(out, n, omega, pitch, torque, efficiency, gear, hub, hh, ra):
+    out[n, 0] = omega
+    out[n, 1] = pitch
+    out[n, 2] = torque
+    out[n, 3] = efficiency * torque * gear * omega
+    out[n, 4] = hub[0]
+    out[n, 5] = hub[3]
+    out[n, 6] = hh
+    out[n, 7] = ra
+
+
+@njit
+def _advance(omega, f, f_prev, dt, n):
+    """Adams-Bashforth 2 for Eq. (9) (Euler on the first step)."""
+    if n == 0:
+        return omega + dt * f, f
+    return omega + dt * (1.5 * f - 0.5 * f_prev), f
 
 
 @dataclass
@@ -129,25 +133,40 @@ class FixedTurbine:
         w = np.outer(self.disk.r * self.disk.dr, np.full(self.disk.n_azimuth, 2 * np.pi / self.disk.n_azimuth))
         self.area_weights = (w / w.sum()).ravel()
 
-    def run(self, duration: float, rotor_speed: float, pitch: float, torque: float) -> xr.Dataset:
-        """Simulate ``duration`` seconds from the given initial rotor speed [rad/s], pitch
-        [rad] and generator torque [N m]. Raises RuntimeError on a runaway rotor."""
-        n_steps = int(round(duration / self.dt))
-        out = np.full((n_steps + 1, 9), np.nan)
+    def _packed(self):
         d, rotor, f = self.disk, self.turbine.rotor, self.wind
         state = BemtState.empty(d)
-        self.controller.reset(0.0, rotor_speed, pitch, torque)
-        grid, table, param, cstate = self.controller.packed()
+        aero = (f.u, f.y[0], _inv_step(f.y), f.z[0], _inv_step(f.z), 1.0 / f.dt, f.propagation_speed,
+                f.periodic, self.points, self.hub_point, self.rotation, self.area_weights,
+                d.r, d.dr, d.chord, d.twist, d.sigma_p, d.c_tip, d.c_hub, d.e_n, d.e_t, d.e_s,
+                float(rotor.n_blades), rotor.air_density, d.polars.cl, d.polars.cd, d.polars.alpha0,
+                d.polars.inv_dalpha, state.phi, state.slope)
+        n_pts = self.points.shape[0]
+        work = (state.sectors, state.work, np.empty((n_pts, 3)), np.empty((n_pts, 2), np.int64),
+                np.empty((n_pts, 3)), np.empty((1, 3)), np.empty((1, 2), np.int64), np.empty((1, 3)),
+                np.empty((d.n_radial, d.n_azimuth, 3)), np.zeros(6))
+        return aero, work
+
+    def run(self, duration: float, rotor_speed: float, pitch: float, torque: float) -> xr.Dataset:
+        """Simulate ``duration`` seconds from the given initial rotor speed [rad/s], pitch
+        [rad] and generator torque [N m]. Raises RuntimeError on a runaway rotor.
+
+        The paper's controller runs inside the compiled loop; any other controller (a
+        user's Python object, ROSCO) is stepped from Python with the same aero step.
+        """
+        n_steps = int(round(duration / self.dt))
+        out = np.full((n_steps + 1, 9), np.nan)
+        aero, work = self._packed()
         drive = self.turbine.drivetrain
-        done = fixed_loop(
-            n_steps, self.dt, float(rotor_speed), self.turbine.rotor_inertia, drive.gearbox_ratio,
-            drive.generator_efficiency, 1.0 if self.wind_signal == "hub" else 0.0,
-            f.u, f.y[0], _inv_step(f.y), f.z[0], _inv_step(f.z), 1.0 / f.dt, f.propagation_speed, f.periodic,
-            self.points, self.hub_point, self.rotation, self.area_weights,
-            d.r, d.dr, d.chord, d.twist, d.sigma_p, d.c_tip, d.c_hub, d.e_n, d.e_t, d.e_s,
-            float(rotor.n_blades), rotor.air_density, d.polars.cl, d.polars.cd, d.polars.alpha0,
-            d.polars.inv_dalpha, state.phi, state.slope, state.sectors, state.work,
-            grid, table, param, cstate, out)
+        hub_weight = 1.0 if self.wind_signal == "hub" else 0.0
+        self.controller.reset(0.0, rotor_speed, pitch, torque)
+        if isinstance(self.controller, PaperController):
+            grid, table, param, cstate = self.controller.packed()
+            done = fixed_loop(n_steps, self.dt, float(rotor_speed), self.turbine.rotor_inertia,
+                              drive.gearbox_ratio, drive.generator_efficiency, hub_weight, aero, work,
+                              grid, table, param, cstate, out)
+        else:
+            done = self._python_loop(n_steps, float(rotor_speed), pitch, torque, hub_weight, aero, work, out)
         t = np.arange(n_steps + 1) * self.dt
         if done < n_steps + 1:
             raise RuntimeError(f"rotor run away or non-finite loads at t = {done * self.dt:.2f} s "
@@ -155,6 +174,26 @@ class FixedTurbine:
         data = {name: (("time",), out[:, k] * scale, {"units": units, "long_name": long})
                 for k, (name, units, long, scale) in enumerate(FIXED_CHANNELS)}
         ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})})
-        ds.attrs.update(turbine=self.turbine.name, strategy=self.controller.params.name,
-                        wind_signal=self.wind_signal, dt=self.dt, n_radial=d.n_radial, n_azimuth=d.n_azimuth)
+        name = getattr(getattr(self.controller, "params", None), "name", type(self.controller).__name__)
+        ds.attrs.update(turbine=self.turbine.name, strategy=name, wind_signal=self.wind_signal, dt=self.dt,
+                        n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth)
         return ds
+
+    def _python_loop(self, n_steps, omega, pitch, torque, hub_weight, aero, work, out) -> int:
+        drive = self.turbine.drivetrain
+        inertia, gear, eff = self.turbine.rotor_inertia, drive.gearbox_ratio, drive.generator_efficiency
+        hub = work[-1]
+        f_prev = 0.0
+        for n in range(n_steps + 1):
+            t = n * self.dt
+            hh, ra = fixed_aero_step(t, omega, pitch, *aero, n > 0, *work)
+            _record(out, n, omega, pitch, torque, eff, gear, hub, hh, ra)
+            if not np.isfinite(hub[3]) or not omega > 0.0 or omega > 10.0:
+                return n
+            signal = hub_weight * hh + (1.0 - hub_weight) * ra
+            new_pitch, new_torque = self.controller.step(t, omega, signal, 0.0)
+            out[n, 8] = signal
+            f = (hub[3] - gear * torque) / inertia
+            omega, f_prev = _advance(omega, f, f_prev, self.dt, n)
+            pitch, torque = float(new_pitch), float(new_torque)
+        return n_steps + 1
