@@ -150,38 +150,66 @@ def decay(dofs, platform_name, mass_preset, drag_model, mooring_model, dt, out_d
 
 
 @main.command()
-@click.argument("case_file", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("case_files", nargs=-1, required=True, type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
               default=Path("results/run"), show_default=True, help="Output folder.")
-def run(case_file: Path, out_dir: Path) -> None:
-    """Run a case file (platform-only: still water, regular or JONSWAP waves)."""
-    from fowtsim.cases.platform_runs import run_platform_case
-    from fowtsim.cases.schema import load_case
+def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
+    """Run case files: platform-only (still water, regular or JONSWAP waves) or a
+    bottom-fixed turbine (steady, turbulent or .bts wind with a controller). Several
+    bottom-fixed cases also get summary.csv and the Fig. 11 comparison."""
+    from fowtsim.cases.schema import FixedTurbineCase, load_case
+    from fowtsim.control.schedule import ControlError
     from fowtsim.sim.platform import SimulationUnstable
+    from fowtsim.wind.field import WindFieldError
 
+    errors = (*_USER_ERRORS, SimulationUnstable, ControlError, WindFieldError, RuntimeError)
     try:
-        case = load_case(case_file)
+        cases = [(path, load_case(path)) for path in case_files]
     except _USER_ERRORS as exc:
         _fail(exc)
-    with click.progressbar(length=1, label=f"{case.name}", file=sys.stderr) as bar:
-        last = [0]
+    fixed_runs = []
+    for path, case in cases:
+        if isinstance(case, FixedTurbineCase):
+            from fowtsim.cases.fixed_runs import run_fixed_case
 
-        def progress(done: int, total: int) -> None:
-            bar.length = total
-            bar.update(done - last[0])
-            last[0] = done
+            try:
+                result = run_fixed_case(case, out_dir, source=path)
+            except errors as exc:
+                _fail(exc)
+            fixed_runs.append(result)
+        else:
+            from fowtsim.cases.platform_runs import run_platform_case
 
-        try:
-            result = run_platform_case(case, out_dir, source=case_file, progress=progress)
-        except (*_USER_ERRORS, SimulationUnstable) as exc:
-            _fail(exc)
+            with click.progressbar(length=1, label=f"{case.name}", file=sys.stderr) as bar:
+                last = [0]
+
+                def progress(done: int, total: int) -> None:
+                    bar.length = total
+                    bar.update(done - last[0])
+                    last[0] = done
+
+                try:
+                    result = run_platform_case(case, out_dir, source=path, progress=progress)
+                except errors as exc:
+                    _fail(exc)
+        _print_statistics(case.name, result)
+    if len(fixed_runs) > 1:
+        from fowtsim.cases.fixed_runs import summarise_fixed_runs
+
+        for f in summarise_fixed_runs(fixed_runs, out_dir):
+            click.echo(f"wrote {f}")
+
+
+def _print_statistics(name: str, result) -> None:
     s = result.statistics
+    click.echo(f"== {name}")
     click.echo(f"{'channel':<12} {'units':>6} {'mean':>11} {'std':>10} {'min':>11} {'max':>11}")
     for k in range(len(s["channel"])):
         click.echo(f"{s['channel'][k]:<12} {s['units'][k]:>6} {s['mean'][k]:11.4g} {s['std'][k]:10.4g} "
                    f"{s['min'][k]:11.4g} {s['max'][k]:11.4g}")
-    click.echo(f"wall time {result.dataset.attrs.get('wall_time_s', float('nan'))} s "
-               f"for {case.duration:g} s simulated")
+    wall = result.dataset.attrs.get("wall_time_s")
+    if wall is not None:
+        click.echo(f"wall time {wall} s")
     for f in result.files:
         click.echo(f"wrote {f}")
 

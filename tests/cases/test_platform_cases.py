@@ -89,8 +89,9 @@ def test_decay_writes_natural_frequencies(tmp_path):
 def test_examples_validate():
     from pathlib import Path
 
-    examples = sorted((Path(__file__).parents[2] / "examples").glob("platform_*.yaml"))
-    assert len(examples) >= 3
+    examples = sorted((Path(__file__).parents[2] / "examples").rglob("*.yaml"))
+    assert len([p for p in examples if "fixed_table2" in str(p)]) == 12  # Table 2: 6 speeds x HH/RA
+    assert len(examples) >= 16
     for path in examples:
         load_case(path)
 
@@ -109,3 +110,49 @@ def test_an_unstable_run_stops_with_the_time_and_keeps_earlier_results(tmp_path)
     assert (out / "push.nc").read_bytes() == b"earlier result"
     partial = xr.open_dataset(out / "push_failed.nc")
     assert partial.time.values[-1] < 1200.0
+
+
+def test_fixed_turbine_cases_run_and_summarise(tmp_path):
+    cases = []
+    for signal in ("hub", "rotor_average"):
+        path = tmp_path / f"fixed_{signal}.yaml"
+        path.write_text(f"kind: fixed-turbine\nname: f-{signal}\nduration: 40 s\ndt: 0.1 s\n"
+                        f"rotor: {{n_radial: 20, n_azimuth: 12}}\n"
+                        f"wind: {{kind: turbulent, mean: 15 m/s, ti: 0.1, seed: 3}}\n"
+                        f"control: {{strategy: modified, wind_signal: {signal}, parameters: {{max_pitch_rate: 8}}}}\n"
+                        "output: {plots: false, statistics_after: 10 s}\n")
+        cases.append(str(path))
+    out = tmp_path / "out"
+    result = CliRunner().invoke(main, ["run", *cases, "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    ds = xr.open_dataset(out / "f-hub.nc")
+    for name in ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust", "Wind1VelX", "RAwind"):
+        assert name in ds and ds[name].attrs["units"]
+    assert ds.attrs["strategy"] == "modified" and ds.attrs["wind_signal"] == "hub"
+    with open(out / "summary.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert [r["wind_signal"] for r in rows] == ["hub", "rotor_average"]
+    assert (out / "fig11_statistics.png").is_file()
+
+
+@pytest.mark.parametrize("data, message", [
+    ({"kind": "fixed-turbine"}, "wind"),
+    ({"kind": "fixed-turbine", "wind": {"kind": "steady", "mean": -3}}, "wind.mean must be > 0"),
+    ({"kind": "fixed-turbine", "wind": {"kind": "turbulent", "mean": 10, "ti": 1.5}}, "wind.ti"),
+    ({"kind": "fixed-turbine", "wind": {"kind": "steady", "mean": 10}, "control": {"strategy": "pid"}},
+     "control.strategy"),
+    ({"kind": "fixed-turbine", "wind": {"kind": "steady", "mean": 10}, "control": {"strategy": "python"}},
+     "control.python"),
+    ({"kind": "rocket"}, "kind"),
+])
+def test_bad_fixed_cases_name_the_key(data, message):
+    with pytest.raises(InputFileError, match=message):
+        parse_case(data, "case.yaml")
+
+
+def test_negative_omega_des_in_a_case_is_rejected(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("kind: fixed-turbine\nduration: 10\nwind: {kind: steady, mean: 12}\n"
+                    "control: {strategy: baseline, parameters: {pitch_omega: -0.04}}\n")
+    result = CliRunner().invoke(main, ["run", str(path), "--out", str(tmp_path / "o")])
+    assert result.exit_code == 2 and "pitch_omega must be positive" in result.output

@@ -22,7 +22,7 @@ from typing import Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from fowtsim.cases.units import Angle, Force, Length, Moment, Time
+from fowtsim.cases.units import Angle, Force, Length, Moment, Speed, Time
 from fowtsim.io.errors import InputFileError
 
 
@@ -116,6 +116,7 @@ class Output(_Strict):
 
 
 class PlatformCase(_Strict):
+    kind: Literal["platform"] = "platform"
     name: str = "case"
     platform: str = "VolturnUS-S"
     members_from: str | None = Field(None, description="windIO file with the Morison members (for a .fst)")
@@ -148,6 +149,69 @@ class PlatformCase(_Strict):
         return period / 200.0 if period else 0.05
 
 
+class Rotor(_Strict):
+    n_radial: int = Field(50, ge=1, le=500, description="radial intervals N_r of the disk")
+    n_azimuth: int = Field(36, ge=1, le=360, description="azimuthal intervals N_theta")
+
+
+class Wind(_Strict):
+    """Steady (uniform or sheared), IEC turbulent, or a TurbSim .bts file."""
+
+    kind: Literal["steady", "turbulent", "bts"] = "steady"
+    mean: Speed | None = Field(None, description="mean hub-height wind speed [m/s]")
+    ti: float | None = Field(None, ge=0.0, le=1.0, description="turbulence intensity [-] (overrides class)")
+    turbulence_class: Literal["A+", "A", "B", "C"] = Field("B", alias="class")
+    shear: float = Field(0.14, ge=-1.0, le=1.0, description="power-law shear exponent")
+    seed: int = 1
+    file: str | None = Field(None, description="TurbSim .bts file for kind = bts")
+
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+
+    @model_validator(mode="after")
+    def _complete(self) -> Wind:
+        if self.kind in ("steady", "turbulent"):
+            if self.mean is None:
+                raise ValueError(f"wind.mean is required for wind.kind = {self.kind}")
+            if not self.mean > 0:
+                raise ValueError(f"wind.mean must be > 0 m/s, got {self.mean}")
+        if self.kind == "bts" and not self.file:
+            raise ValueError("wind.file is required for wind.kind = bts")
+        if self.kind == "steady" and self.ti is not None:
+            raise ValueError("wind.ti does not apply to steady wind")
+        return self
+
+
+class Control(_Strict):
+    strategy: Literal["baseline", "const_kbeta", "modified", "conventional", "detuned", "rosco", "python"] = "baseline"
+    wind_signal: Literal["hub", "rotor_average"] = Field("rotor_average", description="HHwind or RAwind")
+    parameters: dict[str, float | bool | str] = Field(default_factory=dict,
+                                                      description="overrides of the strategy's parameters")
+    discon: str | None = Field(None, description="DISCON.IN for strategy rosco (default: the UMaineSemi one)")
+    python: str | None = Field(None, description="'module:Class' of a user controller for strategy python")
+
+
+class FixedTurbineCase(_Strict):
+    """A bottom-fixed turbine in wind (paper Section 4.1)."""
+
+    kind: Literal["fixed-turbine"]
+    name: str = "case"
+    turbine: str = "IEA-15-240-RWT"
+    duration: Time = Field(600.0, gt=0)
+    dt: Time = Field(0.05, gt=0, description="time step [s] (the paper: 0.05 s for the fixed rotor)")
+    rotor: Rotor = Rotor()
+    wind: Wind
+    control: Control = Control()
+    output: Output = Output()
+
+    @model_validator(mode="after")
+    def _check(self) -> FixedTurbineCase:
+        if self.dt > self.duration:
+            raise ValueError("dt is longer than the duration")
+        if self.control.strategy == "python" and not self.control.python:
+            raise ValueError("control.python ('module:Class') is required for strategy python")
+        return self
+
+
 def _format_error(exc: ValidationError) -> str:
     parts = []
     for err in exc.errors():
@@ -159,17 +223,21 @@ def _format_error(exc: ValidationError) -> str:
     return "; ".join(parts)
 
 
-def parse_case(data: dict, source: str | Path | None = None) -> PlatformCase:
-    """Validate a case given as a dict (the parsed YAML)."""
+def parse_case(data: dict, source: str | Path | None = None) -> PlatformCase | FixedTurbineCase:
+    """Validate a case given as a dict (the parsed YAML); ``kind`` picks the schema."""
     if not isinstance(data, dict):
         raise InputFileError(source, "a case file must be a mapping of keys to values")
+    kinds = {"platform": PlatformCase, "fixed-turbine": FixedTurbineCase}
+    kind = data.get("kind", "platform")
+    if kind not in kinds:
+        raise InputFileError(source, f"kind: must be one of {', '.join(kinds)}, got {kind!r}")
     try:
-        return PlatformCase.model_validate(data)
+        return kinds[kind].model_validate(data)
     except ValidationError as exc:
         raise InputFileError(source, _format_error(exc)) from None
 
 
-def load_case(path: str | Path) -> PlatformCase:
+def load_case(path: str | Path) -> PlatformCase | FixedTurbineCase:
     """Read and validate a YAML case file."""
     p = Path(path)
     if not p.is_file():

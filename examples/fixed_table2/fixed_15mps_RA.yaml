@@ -1,0 +1,9 @@
+# Paper Table 2: bottom-fixed IEA 15 MW, turbulent wind 15 m/s, TI 10 %, RAwind control.
+kind: fixed-turbine
+name: fixed-15mps-RA
+turbine: IEA-15-240-RWT
+duration: 600 s
+dt: 0.05 s
+wind: {kind: turbulent, mean: 15 m/s, ti: 0.1, shear: 0.14, seed: 1}
+control: {strategy: baseline, wind_signal: rotor_average}
+output: {statistics_after: 60 s}
