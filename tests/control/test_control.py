@@ -197,3 +197,34 @@ def test_pitch_loop_rotor_speed_response_has_the_designed_dynamics(iea15, setup)
     assert crossing == pytest.approx(1.0 / w_des, rel=0.15)
     assert t[k] == pytest.approx(2.0 / w_des, rel=0.15)
     assert err[k] == pytest.approx(-e0 * np.exp(-2.0), rel=0.15)
+
+
+def test_wind_step_response_has_the_designed_dynamics(iea15, setup):
+    """A small wind step above rated (16 -> 16.4 m/s): the scheduled feed-forward follows
+    the filtered wind, leaving the PI loop a short pulse B_V (V - V_f); the rotor-speed
+    error then follows the designed critically damped response, crossing zero near
+    t = 1/omega_des after the step and reaching its extreme near 2/omega_des."""
+    from fowtsim.wind.field import WindField
+
+    disk, schedule, _, cs = setup
+    dt, t_step, v0, v1 = 0.1, 10.0, 16.0, 16.4
+    t = np.arange(0.0, 200.0 + dt / 2, dt)
+    y = np.linspace(-130, 130, 5)
+    z = np.linspace(20, 280, 5)
+    u = np.zeros((t.size, z.size, y.size, 3), np.float32)
+    u[..., 0] = np.where(t >= t_step, v1, v0)[:, None, None]
+    field = WindField(y=y, z=z, dt=dt, u=u, propagation_speed=v0)
+    op = schedule.operating_point(v0)
+    turbine = FixedTurbine(iea15, disk, field,
+                           PaperController(iea15, cs, strategy("baseline", max_pitch_rate=np.deg2rad(8.0)), dt),
+                           dt, "hub")
+    ds = turbine.run(200.0, op.rotor_speed, op.pitch, op.generator_torque)
+    err = ds.RotSpeed.values * np.pi / 30 - op.rotor_speed
+    after = t > t_step + 1.0
+    w_des = cs.pitch_tuning[0]
+    k_peak = int(np.argmax(np.where(after, err, -np.inf)))
+    assert err[k_peak] > 0  # the gust first speeds the rotor up
+    crossing = t[after][np.nonzero(np.diff(np.sign(err[after])) != 0)[0][0]] - t_step
+    k_min = int(np.argmin(np.where(after, err, np.inf)))
+    assert crossing == pytest.approx(1.0 / w_des, rel=0.15)
+    assert t[k_min] - t_step == pytest.approx(2.0 / w_des, rel=0.15)
