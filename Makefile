@@ -19,6 +19,7 @@ run: $(VENV)/.installed
 	$(VENV)/bin/fowtsim steady --out $(OUT)/steady
 	$(VENV)/bin/fowtsim decay --out $(OUT)/decay
 	$(VENV)/bin/fowtsim run examples/platform_jonswap.yaml --out $(OUT)/jonswap
+	$(VENV)/bin/fowtsim run examples/fixed_table2/fixed_15mps_RA.yaml examples/fixed_table2/fixed_15mps_HH.yaml --out $(OUT)/fixed
 
 test: $(VENV)/.installed
 	$(VENV)/bin/lint-imports
@@ -28,6 +29,7 @@ bench: $(VENV)/.installed
 	$(PY) benchmarks/bench_bemt.py
 	$(PY) benchmarks/bench_platform.py
 	$(PY) benchmarks/bench_wind.py
+	$(PY) benchmarks/bench_fixed.py
 
 clean:
 	rm -rf $(VENV) $(OUT)

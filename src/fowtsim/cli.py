@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import sys
 from pathlib import Path
@@ -14,6 +15,20 @@ from fowtsim.io.turbines import DEFAULT_TURBINE, MissingDependencyError
 from fowtsim.model.rotor import ModelError
 
 _USER_ERRORS = (InputFileError, ModelError, MissingDependencyError, FileNotFoundError)
+
+
+@contextlib.contextmanager
+def _progress(label: str):
+    """A progress bar on stderr, as a ``progress(done, total)`` callback."""
+    with click.progressbar(length=1, label=label, file=sys.stderr) as bar:
+        last = [0]
+
+        def progress(done: int, total: int) -> None:
+            bar.length = total
+            bar.update(done - last[0])
+            last[0] = done
+
+        yield progress
 
 
 def _fail(exc: Exception) -> None:
@@ -180,14 +195,7 @@ def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
         else:
             from fowtsim.cases.platform_runs import run_platform_case
 
-            with click.progressbar(length=1, label=f"{case.name}", file=sys.stderr) as bar:
-                last = [0]
-
-                def progress(done: int, total: int) -> None:
-                    bar.length = total
-                    bar.update(done - last[0])
-                    last[0] = done
-
+            with _progress(case.name) as progress:
                 try:
                     result = run_platform_case(case, out_dir, source=path, progress=progress)
                 except errors as exc:
@@ -250,14 +258,7 @@ def wind(mean_speed, turbulence_intensity, turbulence_class, duration, dt, seed,
         rotor = load_turbine(turbine_name).rotor
     except (*_USER_ERRORS, WindFieldError) as exc:
         _fail(exc)
-    with click.progressbar(length=1, label="generating", file=sys.stderr) as bar:
-        last = [0]
-
-        def progress(done: int, total: int) -> None:
-            bar.length = total
-            bar.update(done - last[0])
-            last[0] = done
-
+    with _progress("generating") as progress:
         try:
             study = wind_study(spec, out_dir, rotor_radius=rotor.tip_radius, hub_radius=rotor.hub_radius,
                                plots=not no_plots, progress=progress)

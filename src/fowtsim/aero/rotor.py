@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fowtsim._numerics import njit
+from fowtsim._numerics.wrench import add_force
 from fowtsim.aero import bemt
 from fowtsim.aero.polars import DEFAULT_ALPHA_STEP_DEG, PolarTable, tabulate_polars
 from fowtsim.model.rotor import ModelError, Rotor
@@ -168,12 +169,7 @@ def disk_loads_kernel(wind, omega, pitch, r, dr, chord, twist, sigma_p, c_tip, c
             fy = fn * e_n[j, 1] + ft * e_t[j, 1]
             fz = fn * e_n[j, 2] + ft * e_t[j, 2]
             px, py, pz = ri * e_s[j, 0], ri * e_s[j, 1], ri * e_s[j, 2]
-            hub[0] += fx
-            hub[1] += fy
-            hub[2] += fz
-            hub[3] += py * fz - pz * fy
-            hub[4] += pz * fx - px * fz
-            hub[5] += px * fy - py * fx
+            add_force(hub, px, py, pz, fx, fy, fz)
     return n_eval
 
 

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fowtsim._numerics import njit
+from fowtsim._numerics.wrench import add_force
 from fowtsim.model.platform import Member
 
 
@@ -114,9 +115,4 @@ def morison_drag_force(q, v, rot, position, axis, section_a, section_b, coeffici
             fx += ca * e1x + cb * e2x
             fy += ca * e1y + cb * e2y
             fz += ca * e1z + cb * e2z
-        out[0] += fx
-        out[1] += fy
-        out[2] += fz
-        out[3] += ry * fz - rz * fy
-        out[4] += rz * fx - rx * fz
-        out[5] += rx * fy - ry * fx
+        add_force(out, rx, ry, rz, fx, fy, fz)

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fowtsim._numerics import njit, rotation_xyz
+from fowtsim._numerics.wrench import add_force
 from fowtsim.model.platform import MooringSystem
 from fowtsim.mooring.catenary import solve_catenary
 
@@ -90,12 +91,7 @@ def mooring_force(q, rot, anchor, fairlead, properties, hv, tension, work, out):
         cx = dx / xf if xf > 0.0 else 0.0
         cy = dy / xf if xf > 0.0 else 0.0
         fx, fy, fz = -h * cx, -h * cy, -v
-        out[0] += fx
-        out[1] += fy
-        out[2] += fz
-        out[3] += py * fz - pz * fy
-        out[4] += pz * fx - px * fz
-        out[5] += px * fy - py * fx
+        add_force(out, px, py, pz, fx, fy, fz)
     return ok
 
 
