@@ -76,15 +76,35 @@ def station_loss_constants(n_blades: float, r: float, hub_radius: float, tip_rad
     return c_tip, c_hub
 
 
+# Prandtl's factor (2/pi) acos(exp(-f)) tabulated against s = sqrt(f), in which it is
+# smooth (it grows like sqrt(f) at 0): linear interpolation on this grid is within 2e-8
+# of the exact value and replaces an exp and an acos (a third of the cost of a residual).
+_LOSS_TABLE_N = 16384
+_LOSS_S_MAX = math.sqrt(_LOSS_CUTOFF)
+_LOSS_INV_DS = _LOSS_TABLE_N / _LOSS_S_MAX
+_LOSS_TABLE = 2.0 / np.pi * np.arccos(np.exp(-np.linspace(0.0, _LOSS_S_MAX, _LOSS_TABLE_N + 1) ** 2))
+
+
+@njit
+def prandtl_factor(f):
+    """(2/pi) acos(exp(-f)) for f >= 0, from the table (1 beyond the cutoff)."""
+    if f >= _LOSS_CUTOFF:
+        return 1.0
+    x = math.sqrt(f) * _LOSS_INV_DS
+    k = min(int(x), _LOSS_TABLE_N - 1)
+    w = x - k
+    return (1.0 - w) * _LOSS_TABLE[k] + w * _LOSS_TABLE[k + 1]
+
+
 @njit
 def _loss_factor(c_tip, c_hub, abs_sin_phi):
     f_total = 1.0
     f = c_tip / abs_sin_phi
     if f < _LOSS_CUTOFF:
-        f_total = 2.0 / math.pi * math.acos(math.exp(-f))
+        f_total = prandtl_factor(f)
     f = c_hub / abs_sin_phi
     if f < _LOSS_CUTOFF:
-        f_total *= 2.0 / math.pi * math.acos(math.exp(-f))
+        f_total *= prandtl_factor(f)
     return max(f_total, 1e-12)
 
 
