@@ -33,7 +33,7 @@ class _Strict(BaseModel):
 class Waves(_Strict):
     """Still water, a regular Airy wave (height, period) or a JONSWAP sea (hs, tp)."""
 
-    kind: Literal["still", "regular", "jonswap"] = "still"
+    kind: Literal["still", "regular", "jonswap"] = Field("still", description="sea state")
     height: Length | None = Field(None, description="regular wave height, crest to trough [m]")
     period: Time | None = Field(None, description="regular wave period [s]")
     hs: Length | None = Field(None, description="significant wave height [m]")
@@ -83,46 +83,48 @@ class Hydro(_Strict):
 
 
 class Mooring(_Strict):
-    model: Literal["quasi-static", "moordyn", "none"] = "quasi-static"
+    model: Literal["quasi-static", "moordyn", "none"] = Field(
+        "quasi-static", description="catenaries, MoorDyn's lumped-mass lines, or no mooring")
     moordyn_dt: Time = Field(0.001, gt=0, description="MoorDyn internal step [s]")
 
 
 class Initial(_Strict):
     """Offsets from the static equilibrium at t = 0 (m and deg)."""
 
-    surge: Length = 0.0
-    sway: Length = 0.0
-    heave: Length = 0.0
-    roll: Angle = 0.0
-    pitch: Angle = 0.0
-    yaw: Angle = 0.0
+    surge: Length = Field(0.0, description="offset from the static equilibrium [m]")
+    sway: Length = Field(0.0, description="offset from the static equilibrium [m]")
+    heave: Length = Field(0.0, description="offset from the static equilibrium [m]")
+    roll: Angle = Field(0.0, description="offset from the static equilibrium [deg]")
+    pitch: Angle = Field(0.0, description="offset from the static equilibrium [deg]")
+    yaw: Angle = Field(0.0, description="offset from the static equilibrium [deg]")
 
 
 class ExternalLoad(_Strict):
     """A constant load on the platform reference point, ramped in over ``ramp``."""
 
-    fx: Force = 0.0
-    fy: Force = 0.0
-    fz: Force = 0.0
-    mx: Moment = 0.0
-    my: Moment = 0.0
-    mz: Moment = 0.0
-    ramp: Time = Field(0.0, ge=0.0)
+    fx: Force = Field(0.0, description="force on the reference point [N]")
+    fy: Force = Field(0.0, description="force on the reference point [N]")
+    fz: Force = Field(0.0, description="force on the reference point [N]")
+    mx: Moment = Field(0.0, description="moment about the reference point [N m]")
+    my: Moment = Field(0.0, description="moment about the reference point [N m]")
+    mz: Moment = Field(0.0, description="moment about the reference point [N m]")
+    ramp: Time = Field(0.0, ge=0.0, description="time over which the load is ramped in [s]")
 
 
 class Output(_Strict):
-    plots: bool = True
+    plots: bool = Field(True, description="write the figures")
     statistics_after: Time = Field(0.0, ge=0.0, description="start of the statistics window [s]")
 
 
 class PlatformCase(_Strict):
-    kind: Literal["platform"] = "platform"
-    name: str = "case"
-    platform: str = "VolturnUS-S"
+    kind: Literal["platform"] = Field("platform", description="case kind")
+    name: str = Field("case", description="case name, used for the output file names")
+    platform: str = Field("VolturnUS-S", description="built-in platform or an OpenFAST .fst")
     members_from: str | None = Field(None, description="windIO file with the Morison members (for a .fst)")
-    mass: Literal["deck", "paper-table1"] = "deck"
+    mass: Literal["deck", "paper-table1"] = Field(
+        "deck", description="system mass: the deck's ElastoDyn, or the paper's Table 1")
     water_depth: Length | None = Field(None, description="overrides the platform's water depth [m]")
-    duration: Time = Field(600.0, gt=0)
+    duration: Time = Field(600.0, gt=0, description="simulated time [s]")
     dt: Time | Literal["auto"] = Field("auto", description="time step [s]; auto = wave period / 200")
     waves: Waves = Waves()
     hydro: Hydro = Hydro()
@@ -157,12 +159,13 @@ class Rotor(_Strict):
 class Wind(_Strict):
     """Steady (uniform or sheared), IEC turbulent, or a TurbSim .bts file."""
 
-    kind: Literal["steady", "turbulent", "bts"] = "steady"
+    kind: Literal["steady", "turbulent", "bts"] = Field("steady", description="wind field")
     mean: Speed | None = Field(None, description="mean hub-height wind speed [m/s]")
     ti: float | None = Field(None, ge=0.0, le=1.0, description="turbulence intensity [-] (overrides class)")
-    turbulence_class: Literal["A+", "A", "B", "C"] = Field("B", alias="class")
+    turbulence_class: Literal["A+", "A", "B", "C"] = Field("B", alias="class",
+                                                            description="IEC NTM turbulence class")
     shear: float = Field(0.14, ge=-1.0, le=1.0, description="power-law shear exponent")
-    seed: int = 1
+    seed: int = Field(1, description="random seed of the turbulence")
     file: str | None = Field(None, description="TurbSim .bts file for kind = bts")
 
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
@@ -182,7 +185,8 @@ class Wind(_Strict):
 
 
 class Control(_Strict):
-    strategy: Literal["baseline", "const_kbeta", "modified", "conventional", "detuned", "rosco", "python"] = "baseline"
+    strategy: Literal["baseline", "const_kbeta", "modified", "conventional", "detuned", "rosco", "python"] = Field(
+        "baseline", description="named strategy (paper Table 3 and Section 4.2.4), ROSCO, or a user class")
     wind_signal: Literal["hub", "rotor_average"] = Field("rotor_average", description="HHwind or RAwind")
     parameters: dict[str, float | bool | str] = Field(default_factory=dict,
                                                       description="overrides of the strategy's parameters")
@@ -193,10 +197,10 @@ class Control(_Strict):
 class FixedTurbineCase(_Strict):
     """A bottom-fixed turbine in wind (paper Section 4.1)."""
 
-    kind: Literal["fixed-turbine"]
-    name: str = "case"
-    turbine: str = "IEA-15-240-RWT"
-    duration: Time = Field(600.0, gt=0)
+    kind: Literal["fixed-turbine"] = Field(description="case kind")
+    name: str = Field("case", description="case name, used for the output file names")
+    turbine: str = Field("IEA-15-240-RWT", description="built-in turbine, an OpenFAST .fst or a windIO .yaml")
+    duration: Time = Field(600.0, gt=0, description="simulated time [s]")
     dt: Time = Field(0.05, gt=0, description="time step [s] (the paper: 0.05 s for the fixed rotor)")
     rotor: Rotor = Rotor()
     wind: Wind
