@@ -20,6 +20,17 @@ from fowtsim.sim.fixed import FixedTurbine
 from fowtsim.wind.field import steady_field
 
 
+def assert_within_limits(ds, limits, dt, pitch_rate=None):
+    """Pitch range and rate, torque range and slew of a run never exceeded."""
+    pitch = np.deg2rad(ds.BldPitch1.values)
+    torque = ds.GenTq.values * 1e3
+    rate = limits.max_pitch_rate if pitch_rate is None else pitch_rate
+    assert pitch.min() >= limits.min_pitch - 1e-12 and pitch.max() <= limits.max_pitch + 1e-12
+    assert np.abs(np.diff(pitch)).max() <= rate * dt * (1 + 1e-9)
+    assert torque.max() <= limits.rated_generator_torque * (1 + 1e-9) and torque.min() >= 0
+    assert np.abs(np.diff(torque)).max() <= limits.max_torque_rate * dt * (1 + 1e-9)
+
+
 @pytest.fixture(scope="module")
 def setup(iea15):
     disk = RotorDisk.from_rotor(iea15.rotor, 50, 36)
@@ -74,14 +85,7 @@ def test_closed_loop_settles_to_the_schedule(iea15, setup, wind):
     assert float(end.RotSpeed) == pytest.approx(op.rotor_speed * 30 / np.pi, rel=0.005)
     assert float(end.GenPwr) == pytest.approx(op.electrical_power / 1e3, rel=0.01)
     assert float(end.BldPitch1) == pytest.approx(np.rad2deg(op.pitch), abs=0.2)
-    # limits never exceeded
-    lim = iea15.limits
-    pitch = np.deg2rad(ds.BldPitch1.values)
-    torque = ds.GenTq.values * 1e3
-    assert pitch.min() >= lim.min_pitch - 1e-12 and pitch.max() <= lim.max_pitch + 1e-12
-    assert np.abs(np.diff(pitch)).max() <= lim.max_pitch_rate * dt * (1 + 1e-9)
-    assert torque.max() <= lim.rated_generator_torque * (1 + 1e-9) and torque.min() >= 0
-    assert np.abs(np.diff(torque)).max() <= lim.max_torque_rate * dt * (1 + 1e-9)
+    assert_within_limits(ds, iea15.limits, dt)
 
 
 def test_bad_controller_parameters(iea15, setup):
@@ -113,10 +117,7 @@ def test_rotor_average_wind_control_fluctuates_less_than_hub_wind_control(iea15,
         turbine = FixedTurbine(iea15, disk, field, PaperController(iea15, cs, strategy("baseline"), dt), dt, signal)
         ds = turbine.run(300.0, op.rotor_speed, op.pitch, op.generator_torque).sel(time=slice(50.0, None))
         stats[signal] = (float(ds.RotSpeed.std()), float(ds.RotThrust.std()))
-        lim = iea15.limits
-        pitch = np.deg2rad(ds.BldPitch1.values)
-        assert np.abs(np.diff(pitch)).max() <= lim.max_pitch_rate * dt * (1 + 1e-9)
-        assert pitch.min() >= lim.min_pitch - 1e-12 and pitch.max() <= lim.max_pitch + 1e-12
+        assert_within_limits(ds, iea15.limits, dt)
     assert stats["rotor_average"][0] < stats["hub"][0]
     assert stats["rotor_average"][1] < stats["hub"][1]
 
@@ -137,6 +138,16 @@ def test_rosco_in_the_loop_holds_rated_speed_at_12_mps(iea15, setup):
     finally:
         rosco.close()
     assert ds.attrs["strategy"] == "rosco"
+    # ROSCO keeps to the DISCON.IN limits the turbine's were read from
+    lim = iea15.limits
+    pitch = np.deg2rad(ds.BldPitch1.values)
+    torque = ds.GenTq.values * 1e3
+    assert np.abs(np.diff(pitch)).max() <= lim.max_pitch_rate * dt * (1 + 1e-4)
+    assert lim.min_pitch - 1e-6 <= pitch.min() and pitch.max() <= lim.max_pitch
+    assert torque.max() <= lim.max_generator_torque * (1 + 1e-6)
+    # (ROSCO's first command after its initialisation is not slew-limited against the
+    # torque it was initialised with; from then on it is)
+    assert np.abs(np.diff(torque)[1:]).max() <= lim.max_torque_rate * dt * (1 + 1e-4)
     end = ds.sel(time=slice(100.0, None))
     assert float(end.RotSpeed.mean()) == pytest.approx(iea15.limits.rated_rotor_speed * 30 / np.pi, rel=0.02)
     assert float(end.GenPwr.mean()) == pytest.approx(15000.0, rel=0.02)
@@ -158,8 +169,9 @@ class _HoldSchedule:
     def reset(self, time, rotor_speed, pitch, torque):
         self.calls = 0
 
-    def step(self, time, rotor_speed, wind_speed, hub_velocity=0.0):
+    def step(self, time, rotor_speed, wind_speed, hub_velocity=0.0, pitch=None, torque=None):
         self.calls += 1
+        self.measured = (pitch, torque)
         return self.pitch, self.torque
 
 
@@ -170,7 +182,7 @@ def test_a_user_controller_runs_through_the_same_interface(iea15, setup):
     turbine = FixedTurbine(iea15, disk, steady_field(16.0, iea15.rotor.hub_height, 0.0, duration=1.0), user,
                            0.1, "hub")
     ds = turbine.run(30.0, op.rotor_speed, op.pitch, op.generator_torque)
-    assert user.calls == 301
+    assert user.calls == 301 and user.measured == (op.pitch, op.generator_torque)
     # open loop at the schedule's own equilibrium: the rotor stays there
     assert float(ds.RotSpeed[-1]) == pytest.approx(op.rotor_speed * 30 / np.pi, rel=1e-3)
 
@@ -190,6 +202,7 @@ def test_pitch_loop_rotor_speed_response_has_the_designed_dynamics(iea15, setup)
                            dt, "hub")
     e0 = 0.01 * op.rotor_speed
     ds = turbine.run(160.0, op.rotor_speed + e0, op.pitch, op.generator_torque)
+    assert_within_limits(ds, iea15.limits, dt, np.deg2rad(8.0))
     err = ds.RotSpeed.values * np.pi / 30 - op.rotor_speed
     t = ds.time.values
     crossing = t[np.nonzero(np.diff(np.sign(err)) != 0)[0][0]]
@@ -219,6 +232,7 @@ def test_wind_step_response_has_the_designed_dynamics(iea15, setup):
                            PaperController(iea15, cs, strategy("baseline", max_pitch_rate=np.deg2rad(8.0)), dt),
                            dt, "hub")
     ds = turbine.run(200.0, op.rotor_speed, op.pitch, op.generator_torque)
+    assert_within_limits(ds, iea15.limits, dt, np.deg2rad(8.0))
     err = ds.RotSpeed.values * np.pi / 30 - op.rotor_speed
     after = t > t_step + 1.0
     w_des = cs.pitch_tuning[0]

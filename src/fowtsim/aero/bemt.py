@@ -59,13 +59,14 @@ _MAX_BRENT = 100
 _HALF_PI = 0.5 * math.pi
 _LOSS_CUTOFF = 30.0  # exp(-30) ~ 1e-13: F = 1 to round-off beyond this exponent
 
-# outputs of the sector solve, in this order
-OUT_PHI, OUT_ALPHA, OUT_A, OUT_AP, OUT_W, OUT_CN, OUT_CT, OUT_F = range(8)
-N_OUT = 8
+# outputs of the sector solve, in this order (sin and cos of phi are kept for the warm start)
+OUT_PHI, OUT_ALPHA, OUT_A, OUT_AP, OUT_W, OUT_CN, OUT_CT, OUT_F, OUT_SIN, OUT_COS = range(10)
+N_OUT = 10
 
 # columns of the per-station scratch array
-_W_PHI, _W_RES, _W_SLOPE, _W_STATUS = range(4)
-N_WORK = 4
+_W_PHI, _W_RES, _W_SLOPE, _W_STATUS, _W_SIN, _W_COS = range(6)
+N_WORK = 6
+_SMALL_STEP = 0.01  # rad: below it the warm steps update sin/cos by _rotate_small
 
 
 def station_loss_constants(n_blades: float, r: float, hub_radius: float, tip_radius: float,
@@ -96,15 +97,19 @@ def prandtl_factor(f):
     return (1.0 - w) * _LOSS_TABLE[k] + w * _LOSS_TABLE[k + 1]
 
 
-@njit
+@njit(inline="always")
 def _loss_factor(c_tip, c_hub, abs_sin_phi):
+    # |sin(phi)| <= 1, so f >= c: a station whose constant is past the cutoff has no loss
+    # at any inflow angle and needs no division (the outer two thirds for the hub loss)
     f_total = 1.0
-    f = c_tip / abs_sin_phi
-    if f < _LOSS_CUTOFF:
-        f_total = prandtl_factor(f)
-    f = c_hub / abs_sin_phi
-    if f < _LOSS_CUTOFF:
-        f_total *= prandtl_factor(f)
+    if c_tip < _LOSS_CUTOFF:
+        f = c_tip / abs_sin_phi
+        if f < _LOSS_CUTOFF:
+            f_total = prandtl_factor(f)
+    if c_hub < _LOSS_CUTOFF:
+        f = c_hub / abs_sin_phi
+        if f < _LOSS_CUTOFF:
+            f_total *= prandtl_factor(f)
     return max(f_total, 1e-12)
 
 
@@ -116,8 +121,31 @@ def _evaluate(phi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row
     Returns (residual, a, a', cn, ct, F, alpha, u, v); u, v are the axial and tangential
     induced velocities, the only induction defined when Vx or Vy is zero.
     """
-    sphi = math.sin(phi)
-    cphi = math.cos(phi)
+    return _evaluate_sc(phi, math.sin(phi), math.cos(phi), vx, vy, theta, sigma_p, c_tip, c_hub,
+                        cl_table, cd_table, row, alpha0, inv_dalpha)
+
+
+@njit(inline="always")
+def _rotate_small(s0, c0, d):
+    """(sin, cos) of phi + d from those of phi, for |d| <= _SMALL_STEP: Taylor series of
+    sin d and cos d to machine precision (the omitted terms are below 3e-21)."""
+    d2 = d * d
+    sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)))
+    cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0))
+    return s0 * cd + c0 * sd, c0 * cd - s0 * sd
+
+
+@njit(inline="always")
+def _asin_small(x):
+    """asin(x) for |x| <= _SMALL_STEP by its series (omitted terms below 3e-20)."""
+    x2 = x * x
+    return x * (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0))))
+
+
+@njit(inline="always")
+def _evaluate_sc(phi, sphi, cphi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
+                 alpha0, inv_dalpha):
+    """:func:`_evaluate` with sin(phi) and cos(phi) given (the warm iteration carries them)."""
     alpha = phi - theta
     if alpha > math.pi:
         alpha -= 2.0 * math.pi
@@ -178,10 +206,12 @@ def _residual(phi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row
 
 
 @njit
-def _store(out, phi, vx, vy, a, ap, cn, ct, F, alpha, u, v):
+def _store(out, phi, sphi, cphi, vx, vy, a, ap, cn, ct, F, alpha, u, v):
     ux = vx - u
     uy = vy + v
     out[OUT_PHI] = phi
+    out[OUT_SIN] = sphi
+    out[OUT_COS] = cphi
     out[OUT_ALPHA] = alpha
     out[OUT_A] = a
     out[OUT_AP] = ap
@@ -325,7 +355,7 @@ def solve_sector_cold(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, 
                 res, a, ap, cn, ct, F, alpha, u, v = _evaluate(
                     phi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
                     alpha0, inv_dalpha)
-                _store(out, phi, vx, vy, a, ap, cn, ct, F, alpha, u, v)
+                _store(out, phi, math.sin(phi), math.cos(phi), vx, vy, a, ap, cn, ct, F, alpha, u, v)
                 return slope, n_eval + nb + 1
             x0, f0 = x1, f1
     for k in range(N_OUT):
@@ -376,12 +406,27 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
             lo, hi = _quadrant_of(phi0)
             if not (lo <= phi0 <= hi) or s0 == 0.0 or not math.isfinite(s0):
                 continue
-            pred = math.atan2(vx[j] * (1.0 - out[j, OUT_A]), vy[j] * (1.0 + out[j, OUT_AP]))
-            if lo < pred < hi:
-                phi0 = pred
+            ax = vx[j] * (1.0 - out[j, OUT_A])
+            ay = vy[j] * (1.0 + out[j, OUT_AP])
+            norm = math.sqrt(ax * ax + ay * ay)
+            s0_, c0_ = out[j, OUT_SIN], out[j, OUT_COS]
+            if norm > 0.0:
+                sp, cp = ax / norm, ay / norm
+                # the predicted angle atan2(ax, ay) as the previous root plus a small
+                # rotation; sin and cos of the prediction come with it, no trigonometry
+                sd = sp * c0_ - cp * s0_
+                cd = cp * c0_ + sp * s0_
+                if cd > 0.0 and abs(sd) <= _SMALL_STEP:
+                    pred = phi0 + _asin_small(sd)
+                else:
+                    pred = math.atan2(ax, ay)
+                if lo < pred < hi:
+                    phi0, s0_, c0_ = pred, sp, cp
             work[j, _W_PHI] = phi0
-            work[j, _W_RES] = _residual(phi0, vx[j], vy[j], theta, sigma_p, c_tip, c_hub,
-                                        cl_table, cd_table, row, alpha0, inv_dalpha)
+            work[j, _W_SIN] = s0_
+            work[j, _W_COS] = c0_
+            work[j, _W_RES] = _evaluate_sc(phi0, s0_, c0_, vx[j], vy[j], theta, sigma_p, c_tip,
+                                           c_hub, cl_table, cd_table, row, alpha0, inv_dalpha)[0]
             work[j, _W_SLOPE] = s0
             work[j, _W_STATUS] = 0.0
             n_eval += 1
@@ -398,9 +443,13 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
                 if abs(step) > _MAX_WARM_STEP or phi1 <= lo or phi1 >= hi:
                     work[j, _W_STATUS] = -1.0
                     continue
-                res, a, ap, cn, ct, F, alpha, u, v = _evaluate(
-                    phi1, vx[j], vy[j], theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
-                    alpha0, inv_dalpha)
+                if abs(step) <= _SMALL_STEP:
+                    s1, c1 = _rotate_small(work[j, _W_SIN], work[j, _W_COS], step)
+                else:
+                    s1, c1 = math.sin(phi1), math.cos(phi1)
+                res, a, ap, cn, ct, F, alpha, u, v = _evaluate_sc(
+                    phi1, s1, c1, vx[j], vy[j], theta, sigma_p, c_tip, c_hub, cl_table, cd_table,
+                    row, alpha0, inv_dalpha)
                 n_eval += 1
                 if res == f0:
                     work[j, _W_STATUS] = -1.0
@@ -410,12 +459,14 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
                     if abs(res) > _ACCEPT_RESIDUAL:
                         work[j, _W_STATUS] = -1.0
                         continue
-                    _store(out[j], phi1, vx[j], vy[j], a, ap, cn, ct, F, alpha, u, v)
+                    _store(out[j], phi1, s1, c1, vx[j], vy[j], a, ap, cn, ct, F, alpha, u, v)
                     phi_state[j] = phi1
                     slope_state[j] = slope
                     work[j, _W_STATUS] = 1.0
                     continue
                 work[j, _W_PHI] = phi1
+                work[j, _W_SIN] = s1
+                work[j, _W_COS] = c1
                 work[j, _W_RES] = res
                 work[j, _W_SLOPE] = slope
                 pending += 1

@@ -136,7 +136,13 @@ class RoscoController:
         self.pitch, self.torque = float(pitch), float(torque)
         self._call(0, time, rotor_speed, 10.0)
 
-    def step(self, time: float, rotor_speed: float, wind_speed: float, hub_velocity: float = 0.0):
+    def step(self, time: float, rotor_speed: float, wind_speed: float, hub_velocity: float = 0.0,
+             pitch: float | None = None, torque: float | None = None):
+        """One ROSCO call; the measured pitch and torque default to the last commands."""
+        if pitch is not None:
+            self.pitch = float(pitch)
+        if torque is not None:
+            self.torque = float(torque)
         self._call(1, time, rotor_speed, wind_speed)
         self.pitch = float(self.avr[41])
         self.torque = float(self.avr[46])

@@ -1,7 +1,10 @@
 """Named control strategies (paper Table 3 and Section 4.2.4) and the controller interface.
 
 A controller is any object with ``reset(time, rotor_speed, pitch, torque)`` and
-``step(time, rotor_speed, wind_speed, hub_velocity) -> (pitch, torque)`` (SI units, rad);
+``step(time, rotor_speed, wind_speed, hub_velocity, pitch, torque) -> (pitch, torque)``:
+the measurements (time [s], rotor speed [rad/s], wind-speed signal [m/s], hub fore-aft
+velocity [m/s], the current pitch [rad] and generator torque [N m]) in, the commands
+out, SI units; the controller keeps its own state;
 :class:`PaperController` is the paper's family, whose compiled step the time loops call
 directly through :meth:`PaperController.packed`.
 """
@@ -117,7 +120,14 @@ class PaperController:
         self.state[kernel.S_PITCH] = pitch
         self.state[kernel.S_TORQUE] = torque
 
-    def step(self, time: float, rotor_speed: float, wind_speed: float, hub_velocity: float = 0.0):
+    def step(self, time: float, rotor_speed: float, wind_speed: float, hub_velocity: float = 0.0,
+             pitch: float | None = None, torque: float | None = None):
+        """Commands for the next period. The measured pitch and torque, when given, are
+        the actuator states the rate limits start from (ideal actuators: the last commands)."""
+        if pitch is not None:
+            self.state[kernel.S_PITCH] = pitch
+        if torque is not None:
+            self.state[kernel.S_TORQUE] = torque
         kernel.controller_step(rotor_speed, wind_speed, hub_velocity, self.grid, self.table, self.param,
                                self.state, self.out)
         return float(self.out[0]), float(self.out[1])

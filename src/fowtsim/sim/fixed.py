@@ -48,16 +48,18 @@ def fixed_aero_step(t, omega, pitch, wind_u, y0, inv_dy, z0, inv_dz, inv_dt, spe
                     wind_in, offsets, weights, hub_wind, hub_off, hub_w, wind_shaft, hub):
     """Wind at the sectors and the hub at time t, then the BEMT at (omega, pitch): writes
     the hub loads ``hub`` (6,) and returns (hub-point u, disk-averaged u)."""
-    n_t = phi_state.shape[1]
+    n_r, n_t = phi_state.shape
     sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, wind_in, offsets, weights)
     sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, hub_point, hub_wind, hub_off, hub_w)
     ra = 0.0
-    for p in range(points.shape[0]):
-        ra += area_w[p] * wind_in[p, 0]
-        i = p // n_t
-        j = p - i * n_t
-        for k in range(3):
-            wind_shaft[i, j, k] = rot[0, k] * wind_in[p, 0] + rot[1, k] * wind_in[p, 1] + rot[2, k] * wind_in[p, 2]
+    p = 0
+    for i in range(n_r):
+        for j in range(n_t):
+            ra += area_w[p] * wind_in[p, 0]
+            for k in range(3):
+                wind_shaft[i, j, k] = (rot[0, k] * wind_in[p, 0] + rot[1, k] * wind_in[p, 1]
+                                       + rot[2, k] * wind_in[p, 2])
+            p += 1
     disk_loads_kernel(wind_shaft, omega, pitch, r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s,
                       n_blades, rho, cl, cd, alpha0, inv_dalpha, phi_state, slope_state, warm, sectors, work, hub)
     return hub_wind[0, 0], ra
@@ -191,7 +193,7 @@ class FixedTurbine:
             if not np.isfinite(hub[3]) or not omega > 0.0 or omega > 10.0:
                 return n
             signal = hub_weight * hh + (1.0 - hub_weight) * ra
-            new_pitch, new_torque = self.controller.step(t, omega, signal, 0.0)
+            new_pitch, new_torque = self.controller.step(t, omega, signal, 0.0, pitch, torque)
             out[n, 8] = signal
             f = (hub[3] - gear * torque) / inertia
             omega, f_prev = _advance(omega, f, f_prev, self.dt, n)

@@ -107,14 +107,15 @@ def _inv_step(c: np.ndarray) -> float:
     return 1.0 / (c[1] - c[0]) if c.size > 1 else 0.0
 
 
-@njit
+@njit(fastmath=True)
 def sample_field(u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, out, offsets, weights):
     """Compiled interpolation of a full field at points (n, 3) and time ``t``; writes ``out``.
 
     Two passes: the first turns positions into the two corner offsets (time planes i0,
     i1) and the three weights of every point, branch-free and free of memory gathers, so
     it vectorises; the second gathers the eight corners of each point for the three
-    components. ``offsets`` (n, 2) int64 and ``weights`` (n, 3) are work arrays.
+    components. ``offsets`` (n, 2) int64 and ``weights`` (n, 3) are work arrays (only the
+    first column of ``offsets`` is used). fastmath is safe here: every quantity is finite.
     Positions outside the grid are clamped to its edges; a periodic field wraps in time,
     a non-periodic one holds its first and last planes.
     """
@@ -142,18 +143,16 @@ def sample_field(u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, 
         i0 = min(int(tau), nt - 1)
         iy = min(int(sy), max(ny - 2, 0))
         iz = min(int(sz), max(nz - 2, 0))
-        i1 = i0 + 1
-        if i1 >= nt:
-            i1 = 0 if periodic else nt - 1
-        base = iz * row + iy * 3
-        offsets[p, 0] = i0 * plane + base
-        offsets[p, 1] = i1 * plane + base
+        offsets[p, 0] = i0 * plane + iz * row + iy * 3
         weights[p, 0] = tau - i0
         weights[p, 1] = sy - iy
         weights[p, 2] = sz - iz
+    last = (nt - 1) * plane
+    wrap = last if periodic else 0
     for p in range(n):
         c0 = offsets[p, 0]
-        c1 = offsets[p, 1]
+        # the next time plane: one plane on, except from the last (wrap, or hold)
+        c1 = c0 + plane if c0 < last else c0 - wrap
         wt = weights[p, 0]
         wy = weights[p, 1]
         wz = weights[p, 2]
