@@ -127,7 +127,8 @@ def load_openfast_platform(fst_path: str | Path, members: tuple[Member, ...] = (
 
     HydroDyn decks of potential-flow platforms often carry no Morison members (the
     UMaineSemi deck has none and uses ``AddBQuad`` instead); pass ``members`` (e.g. from
-    :func:`fowtsim.io.windio.read_windio_platform_members`) for member drag.
+    :func:`fowtsim.io.windio.read_windio_platform_members`) for member drag. ``draft``
+    (used to check a case's water depth) defaults to the deepest member end.
     """
     fst = KeyValueFile(fst_path, "OpenFAST input file")
     hydro, extra = read_hydrodyn(fst.path)
@@ -137,8 +138,10 @@ def load_openfast_platform(fst_path: str | Path, members: tuple[Member, ...] = (
     elif fst.int("CompMooring") != 0:
         raise InputFileError(fst.path, "only MoorDyn (3) or no mooring (0) is supported", "CompMooring")
     if draft is None:
-        draft = -min([m.end_a[2] for m in members] + [m.end_b[2] for m in members]
-                     + [-2 * abs(hydro.center_of_buoyancy[2]) or -1.0])
+        # the deepest member end; a deck without members says nothing about its draft
+        # (HydroDyn needs none with WAMIT data), so only a positive placeholder is set
+        depths = [-z for m in members for z in (m.end_a[2], m.end_b[2])]
+        draft = max(depths) if depths and max(depths) > 0 else 1.0
     return Platform(
         name=name or fst.path.stem, mass=read_elastodyn_system_mass(fst.path), hydro=hydro,
         members=members, mooring=mooring, water_depth=fst.float("WtrDpth"), draft=draft,
