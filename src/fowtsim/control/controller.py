@@ -21,8 +21,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from fowtsim._numerics import njit
 
 # state slots

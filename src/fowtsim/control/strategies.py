@@ -78,10 +78,7 @@ class PaperController:
     """The paper's baseline controller with its platform-motion feedback options."""
 
     def __init__(self, turbine: Turbine, schedule: ControlSchedule, params: StrategyParameters, dt: float):
-        lim = turbine.limits
-        if not lim.max_pitch > lim.min_pitch:
-            raise ControlError(f"pitch limits reversed: min {np.rad2deg(lim.min_pitch):.2f} deg >= "
-                               f"max {np.rad2deg(lim.max_pitch):.2f} deg")
+        lim = turbine.limits  # validated by OperatingLimits (pitch limits in order, ...)
         if not dt > 0:
             raise ControlError(f"control time step must be positive, got {dt}")
         self.turbine, self.schedule, self.params, self.dt = turbine, schedule, params, dt

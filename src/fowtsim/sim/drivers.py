@@ -3,13 +3,13 @@ or stepped from Python with MoorDyn) and free decay; results as xarray Datasets.
 
 from __future__ import annotations
 
-import logging
 import time as _time
 
 import numpy as np
 import xarray as xr
 from scipy.optimize import root
 
+from fowtsim._numerics import rotation_xyz
 from fowtsim.hydro.hydrostatics import additional_matrix_force, hydrostatic_gravity_force
 from fowtsim.model.platform import DOF_NAMES, Platform
 from fowtsim.mooring.quasistatic import QuasiStaticLines
@@ -17,8 +17,6 @@ from fowtsim.post.decay import decay_period_damping
 from fowtsim.sim.platform import PlatformIntegrator, PlatformModel, SimulationUnstable
 from fowtsim.sim.state import PLATFORM_CHANNELS
 from fowtsim.waves.realisation import WaveRealisation
-
-log = logging.getLogger(__name__)
 
 PROGRESS_CHUNK = 5000  # steps per call of the compiled loop when reporting progress
 
@@ -29,8 +27,6 @@ def static_loads(model: PlatformModel, q: np.ndarray, external: np.ndarray | Non
     preload/stiffness, the quasi-static mooring and a constant external load."""
     q = np.asarray(q, float)
     out = np.zeros(6) if external is None else np.array(external, float)
-    from fowtsim._numerics import rotation_xyz
-
     rot = np.empty((3, 3))
     rotation_xyz(q[3], q[4], q[5], rot)
     body = model.body
