@@ -1,9 +1,10 @@
 """Wind benchmark (issue: wind inflow): generate one hour of a 21 x 21 three-component IEC
 field at dt = 0.05 s (the paper's grid, 15 m/s, class B), then interpolate it at the
 50 x 36 rotor-disk points at every step. Prints seconds, peak memory and a JSON line
-last with ``generation_s``, ``peak_memory_gb`` and ``interp_us_per_step`` (the compiled
-kernel with its work arrays, as the coupled time loop calls it; the Python wrapper's
-figure is given too).
+last with ``generation_s``, ``peak_memory_gb`` and ``interp_us_per_step``: the compiled
+kernel with its work arrays called at every step from a compiled loop, as the time loops
+of ``fowtsim.sim`` call it (the figure through the Python wrapper ``WindField.sample`` is
+given too).
 """
 
 from __future__ import annotations
@@ -17,8 +18,19 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from fowtsim.wind.field import _inv_step, disk_points, sample_field  # noqa: E402
+from fowtsim._numerics import njit  # noqa: E402
+from fowtsim.wind.field import disk_points, sample_field, sample_work  # noqa: E402
 from fowtsim.wind.turbulence import TurbulenceSpec, generate_turbulence  # noqa: E402
+
+
+@njit
+def interpolate_every_step(args, dt, n_steps, xyz, out, offsets, weights):
+    """The disk at every step; returns a checksum so that no step can be optimised away."""
+    total = 0.0
+    for k in range(n_steps):
+        sample_field(*args, k * dt, xyz, out, offsets, weights)
+        total += out[0, 0]
+    return total
 
 
 def main() -> dict:
@@ -31,18 +43,16 @@ def main() -> dict:
     pts, _ = disk_points(spec.hub_height, 3.97, 120.97, 50, 36)
     # a coned, tilted rotor 5 m upwind of the tower: the sectors see different time planes
     pts[:, 0] = -5.0 - 0.1 * (pts[:, 2] - spec.hub_height)
+    xyz = np.ascontiguousarray(pts.T)
     out = np.empty((pts.shape[0], 3))
-    offsets = np.empty((pts.shape[0], 2), np.int64)
-    weights = np.empty((pts.shape[0], 3))
-    args = (field.u, field.y[0], _inv_step(field.y), field.z[0], _inv_step(field.z), 1.0 / field.dt,
-            field.propagation_speed, field.periodic)
-    sample_field(*args, 0.0, pts, out, offsets, weights)
+    offsets, weights = sample_work(pts.shape[0])
+    args = field.kernel_args()
     n = field.n_steps
+    interpolate_every_step(args, spec.dt, 2, xyz, out, offsets, weights)
     best = np.inf
     for _ in range(3):
         t1 = time.perf_counter()
-        for k in range(n):
-            sample_field(*args, k * spec.dt, pts, out, offsets, weights)
+        interpolate_every_step(args, spec.dt, n, xyz, out, offsets, weights)
         best = min(best, (time.perf_counter() - t1) / n)
     t2 = time.perf_counter()
     for k in range(20000):

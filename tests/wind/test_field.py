@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from scipy.integrate import dblquad
+from scipy.interpolate import RegularGridInterpolator
 
 from fowtsim.wind.field import WindField, WindFieldError, rotor_average_series, steady_field
 
@@ -42,6 +43,36 @@ def test_interpolation_is_exact_on_nodes_and_linear_between():
     mid = f.sample(1.25, np.array([[0.0, 0.5 * (y[1] + y[2]), z[3]]]))[0]
     expected = 0.25 * (u[2, 3, 1] + u[2, 3, 2] + u[3, 3, 1] + u[3, 3, 2])
     np.testing.assert_allclose(mid, expected, rtol=1e-12)
+
+
+def _scipy_reference(f: WindField, t: float, pts: np.ndarray) -> np.ndarray:
+    """Trilinear interpolation by SciPy on the clamped (or time-wrapped) coordinates."""
+    nt = f.n_steps
+    tau = (t - pts[:, 0] / f.propagation_speed) / f.dt
+    u, times = f.u, np.arange(nt, dtype=float)
+    if f.periodic:  # append the first plane after the last so the wrap is a plain interval
+        tau = np.mod(tau, nt)
+        u, times = np.concatenate([u, u[:1]]), np.arange(nt + 1, dtype=float)
+    tau = np.clip(tau, 0.0, times[-1])
+    axes, coords = [times], [tau]
+    for c, q in ((f.z, pts[:, 2]), (f.y, pts[:, 1])):
+        if c.size > 1:
+            axes.append(c)
+            coords.append(np.clip(q, c[0], c[-1]))
+    u = u.reshape((u.shape[0],) + tuple(c.size for c in axes[1:]) + (3,))
+    return RegularGridInterpolator(axes, u, method="linear")(np.column_stack(coords))
+
+
+@pytest.mark.parametrize("ny, nz, periodic", [(6, 5, False), (6, 5, True), (1, 5, False), (6, 1, True), (1, 1, False)])
+def test_interpolation_matches_scipy_inside_outside_and_across_the_wrap(ny, nz, periodic):
+    rng = np.random.default_rng(11)
+    y = np.linspace(-20, 20, ny) if ny > 1 else np.array([0.0])
+    z = np.linspace(80, 120, nz) if nz > 1 else np.array([100.0])
+    f = WindField(y=y, z=z, dt=0.5, u=rng.normal(10, 2, (7, nz, ny, 3)).astype(np.float32),
+                  propagation_speed=8.0, periodic=periodic)
+    pts = np.column_stack([rng.uniform(-30, 30, 400), rng.uniform(-35, 35, 400), rng.uniform(60, 140, 400)])
+    for t in (0.0, 1.3, 3.49, 4.9):  # 4.9 s reaches past the last plane (3.0 s; 3.5 s periodic)
+        np.testing.assert_allclose(f.sample(t, pts), _scipy_reference(f, t, pts), rtol=1e-12, atol=1e-11)
 
 
 def test_frozen_turbulence_shift_and_edges():

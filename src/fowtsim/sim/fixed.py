@@ -24,7 +24,7 @@ from fowtsim.aero.steady import shaft_to_inertial
 from fowtsim.control import controller as ck
 from fowtsim.control.strategies import PaperController
 from fowtsim.model.turbine import Turbine
-from fowtsim.wind.field import WindField, _inv_step, sample_field
+from fowtsim.wind.field import WindField, sample_field, sample_work
 
 WIND_SIGNALS = ("hub", "rotor_average")
 
@@ -42,15 +42,16 @@ FIXED_CHANNELS = (  # name, units, long name, scale from SI
 
 
 @njit
-def fixed_aero_step(t, omega, pitch, wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, points,
-                    hub_point, rot, area_w, r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s,
+def fixed_aero_step(t, omega, pitch, wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, sector_xyz,
+                    hub_xyz, rot, area_w, r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s,
                     n_blades, rho, cl, cd, alpha0, inv_dalpha, phi_state, slope_state, warm, sectors, work,
                     wind_in, offsets, weights, hub_wind, hub_off, hub_w, wind_shaft, hub):
     """Wind at the sectors and the hub at time t, then the BEMT at (omega, pitch): writes
-    the hub loads ``hub`` (6,) and returns (hub-point u, disk-averaged u)."""
+    the hub loads ``hub`` (6,) and returns (hub-point u, disk-averaged u). ``sector_xyz``
+    (3, N_r N_theta) and ``hub_xyz`` (3, 1) are the points' coordinates by axis."""
     n_r, n_t = phi_state.shape
-    sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, wind_in, offsets, weights)
-    sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, hub_point, hub_wind, hub_off, hub_w)
+    sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, sector_xyz, wind_in, offsets, weights)
+    sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, hub_xyz, hub_wind, hub_off, hub_w)
     ra = 0.0
     p = 0
     for i in range(n_r):
@@ -129,8 +130,8 @@ class FixedTurbine:
         rot = shaft_to_inertial(rotor.shaft_tilt)
         apex = np.array([rotor.apex_offset[0], 0.0, rotor.hub_height])
         pos = self.disk.sector_positions() @ rot.T + apex  # (N_r, N_theta, 3) inertial
-        self.points = np.ascontiguousarray(pos.reshape(-1, 3))
-        self.hub_point = apex[None, :].copy()
+        self.sector_points = pos.reshape(-1, 3)
+        self.hub_point = apex
         self.rotation = rot
         w = np.outer(self.disk.r * self.disk.dr, np.full(self.disk.n_azimuth, 2 * np.pi / self.disk.n_azimuth))
         self.area_weights = (w / w.sum()).ravel()
@@ -138,14 +139,14 @@ class FixedTurbine:
     def _packed(self):
         d, rotor, f = self.disk, self.turbine.rotor, self.wind
         state = BemtState.empty(d)
-        aero = (f.u, f.y[0], _inv_step(f.y), f.z[0], _inv_step(f.z), 1.0 / f.dt, f.propagation_speed,
-                f.periodic, self.points, self.hub_point, self.rotation, self.area_weights,
+        aero = (*f.kernel_args(), np.ascontiguousarray(self.sector_points.T), self.hub_point.reshape(3, 1).copy(),
+                self.rotation, self.area_weights,
                 d.r, d.dr, d.chord, d.twist, d.sigma_p, d.c_tip, d.c_hub, d.e_n, d.e_t, d.e_s,
                 float(rotor.n_blades), rotor.air_density, d.polars.cl, d.polars.cd, d.polars.alpha0,
                 d.polars.inv_dalpha, state.phi, state.slope)
-        n_pts = self.points.shape[0]
-        work = (state.sectors, state.work, np.empty((n_pts, 3)), np.empty((n_pts, 2), np.int64),
-                np.empty((n_pts, 3)), np.empty((1, 3)), np.empty((1, 2), np.int64), np.empty((1, 3)),
+        n_pts = self.sector_points.shape[0]
+        work = (state.sectors, state.work, np.empty((n_pts, 3)), *sample_work(n_pts), np.empty((1, 3)),
+                *sample_work(1),
                 np.empty((d.n_radial, d.n_azimuth, 3)), np.zeros(6))
         return aero, work
 

@@ -89,33 +89,45 @@ class WindField:
 
     def sample(self, t: float, points: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """Velocities (n, 3) at time ``t`` and points (n, 3) = (x, y, z) [m]."""
-        points = np.ascontiguousarray(points, dtype=float).reshape(-1, 3)
-        n = points.shape[0]
+        xyz = np.ascontiguousarray(np.asarray(points, dtype=float).reshape(-1, 3).T)
+        n = xyz.shape[1]
         if out is None:
             out = np.empty((n, 3))
         work = self._work.get(n)
         if work is None:
-            work = (np.empty((n, 2), np.int64), np.empty((n, 3)))
+            work = sample_work(n)
             self._work[n] = work
-        sample_field(self.u, self.y[0], _inv_step(self.y), self.z[0], _inv_step(self.z),
-                     1.0 / self.dt, self.propagation_speed, self.periodic, float(t), points, out,
-                     work[0], work[1])
+        sample_field(*self.kernel_args(), float(t), xyz, out, *work)
         return out
+
+    def kernel_args(self) -> tuple:
+        """The leading arguments of :func:`sample_field` for this field."""
+        return (self.u, self.y[0], _inv_step(self.y), self.z[0], _inv_step(self.z), 1.0 / self.dt,
+                self.propagation_speed, self.periodic)
 
 
 def _inv_step(c: np.ndarray) -> float:
     return 1.0 / (c[1] - c[0]) if c.size > 1 else 0.0
 
 
-@njit(fastmath=True)
-def sample_field(u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, out, offsets, weights):
-    """Compiled interpolation of a full field at points (n, 3) and time ``t``; writes ``out``.
+def sample_work(n_points: int) -> tuple[np.ndarray, np.ndarray]:
+    """Work arrays of :func:`sample_field` for ``n_points`` points: offsets and weights."""
+    return np.empty(n_points, np.int64), np.empty((5, n_points))
 
-    Two passes: the first turns positions into the two corner offsets (time planes i0,
-    i1) and the three weights of every point, branch-free and free of memory gathers, so
-    it vectorises; the second gathers the eight corners of each point for the three
-    components. ``offsets`` (n, 2) int64 and ``weights`` (n, 3) are work arrays (only the
-    first column of ``offsets`` is used). fastmath is safe here: every quantity is finite.
+
+@njit(fastmath=True)
+def sample_field(u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, xyz, out, offsets, weights):
+    """Compiled interpolation of a full field at time ``t``; writes ``out`` (n, 3).
+
+    ``xyz`` (3, n) holds the points' x, y and z coordinates, one row per axis, so that the
+    first pass reads unit-stride rows. Two passes: the first turns positions into the
+    offset of each point's first corner and its weights (branch-free, no memory gathers, so
+    it vectorises); the second gathers, for each point, the four runs of six values (u, v,
+    w at y_j and y_j+1) of its two z rows in its two time planes. Indices are unsigned so
+    that no negative-index wraparound is compiled into the gathers (they are non-negative
+    by construction); that check alone cost a third of the time. ``offsets`` (n,) int64 and
+    ``weights`` (5, n) are work arrays (:func:`sample_work`). fastmath is safe here: every
+    quantity is finite. The arithmetic is float64 whatever the field's precision.
     Positions outside the grid are clamped to its edges; a periodic field wraps in time,
     a non-periodic one holds its first and last planes.
     """
@@ -123,50 +135,58 @@ def sample_field(u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, points, 
     flat = u.reshape(-1)  # C-contiguous: components adjacent, then y, z, time
     row = ny * 3
     plane = nz * row
-    inv_speed = 1.0 / speed
     period = float(nt)
     inv_period = 1.0 / period
     t_max = nt - 1.0
     y_max = max(ny - 1.0, 0.0)
     z_max = max(nz - 1.0, 0.0)
-    dy = 3 if ny > 1 else 0
-    dz = row if nz > 1 else 0
-    n = points.shape[0]
+    iy_max = max(ny - 2, 0)
+    iz_max = max(nz - 2, 0)
+    dy = np.uint64(3 if ny > 1 else 0)
+    dz = np.uint64(row if nz > 1 else 0)
+    tau_t = t * inv_dt
+    tau_x = inv_dt / speed
+    n = xyz.shape[1]
+    tau = weights[4]  # the time coordinate, until the last weight overwrites it
+    if periodic:
+        for p in range(n):
+            s = tau_t - xyz[0, p] * tau_x
+            tau[p] = s - period * np.floor(s * inv_period)
+    else:
+        for p in range(n):
+            tau[p] = min(max(tau_t - xyz[0, p] * tau_x, 0.0), t_max)
     for p in range(n):
-        tau = (t - points[p, 0] * inv_speed) * inv_dt
-        if periodic:
-            tau = tau - period * np.floor(tau * inv_period)
-        else:
-            tau = min(max(tau, 0.0), t_max)
-        sy = min(max((points[p, 1] - y0) * inv_dy, 0.0), y_max)
-        sz = min(max((points[p, 2] - z0) * inv_dz, 0.0), z_max)
-        i0 = min(int(tau), nt - 1)
-        iy = min(int(sy), max(ny - 2, 0))
-        iz = min(int(sz), max(nz - 2, 0))
-        offsets[p, 0] = i0 * plane + iz * row + iy * 3
-        weights[p, 0] = tau - i0
-        weights[p, 1] = sy - iy
-        weights[p, 2] = sz - iz
+        st = tau[p]
+        sy = min(max((xyz[1, p] - y0) * inv_dy, 0.0), y_max)
+        sz = min(max((xyz[2, p] - z0) * inv_dz, 0.0), z_max)
+        it = min(int(st), nt - 1)
+        iy = min(int(sy), iy_max)
+        iz = min(int(sz), iz_max)
+        offsets[p] = it * plane + iz * row + iy * 3
+        wt = st - it
+        wz = sz - iz
+        weights[0, p] = (1.0 - wt) * (1.0 - wz)
+        weights[1, p] = (1.0 - wt) * wz
+        weights[2, p] = wt * (1.0 - wz)
+        weights[3, p] = wt * wz
+        weights[4, p] = sy - iy
     last = (nt - 1) * plane
     wrap = last if periodic else 0
     for p in range(n):
-        c0 = offsets[p, 0]
+        c0 = offsets[p]
         # the next time plane: one plane on, except from the last (wrap, or hold)
         c1 = c0 + plane if c0 < last else c0 - wrap
-        wt = weights[p, 0]
-        wy = weights[p, 1]
-        wz = weights[p, 2]
-        w00 = (1.0 - wz) * (1.0 - wy)
-        w01 = (1.0 - wz) * wy
-        w10 = wz * (1.0 - wy)
-        w11 = wz * wy
-        a = 1.0 - wt
+        w0 = weights[0, p]
+        w1 = weights[1, p]
+        w2 = weights[2, p]
+        w3 = weights[3, p]
+        wy = weights[4, p]
         for k in range(3):
-            lo = (w00 * flat[c0 + k] + w01 * flat[c0 + dy + k]
-                  + w10 * flat[c0 + dz + k] + w11 * flat[c0 + dz + dy + k])
-            hi = (w00 * flat[c1 + k] + w01 * flat[c1 + dy + k]
-                  + w10 * flat[c1 + dz + k] + w11 * flat[c1 + dz + dy + k])
-            out[p, k] = a * lo + wt * hi
+            a0 = np.uint64(c0 + k)
+            a1 = np.uint64(c1 + k)
+            lo = w0 * flat[a0] + w1 * flat[a0 + dz] + w2 * flat[a1] + w3 * flat[a1 + dz]
+            hi = w0 * flat[a0 + dy] + w1 * flat[a0 + dz + dy] + w2 * flat[a1 + dy] + w3 * flat[a1 + dz + dy]
+            out[p, k] = lo + wy * (hi - lo)
 
 
 def steady_field(mean_speed: float, hub_height: float, shear_exponent: float = 0.0,
