@@ -33,4 +33,6 @@ def uniform_lookup(table: np.ndarray, row: int, x0: float, inv_dx: float, x: flo
     if k >= n - 1:
         return table[row, n - 1]
     w = s - k
-    return table[row, k] * (1.0 - w) + table[row, k + 1] * w
+    # k >= 0 here: an unsigned index keeps numba's negative-index wraparound out of the hot loop
+    k0 = np.uint64(k)
+    return table[row, k0] * (1.0 - w) + table[row, k0 + np.uint64(1)] * w

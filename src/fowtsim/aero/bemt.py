@@ -94,7 +94,8 @@ def prandtl_factor(f):
     x = math.sqrt(f) * _LOSS_INV_DS
     k = min(int(x), _LOSS_TABLE_N - 1)
     w = x - k
-    return (1.0 - w) * _LOSS_TABLE[k] + w * _LOSS_TABLE[k + 1]
+    k0 = np.uint64(k)  # non-negative: unsigned, so no wraparound check is compiled in
+    return (1.0 - w) * _LOSS_TABLE[k0] + w * _LOSS_TABLE[k0 + np.uint64(1)]
 
 
 @njit(inline="always")
