@@ -169,10 +169,12 @@ def decay(dofs, platform_name, mass_preset, drag_model, mooring_model, dt, out_d
 @click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
               default=Path("results/run"), show_default=True, help="Output folder.")
 def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
-    """Run case files: platform-only (still water, regular or JONSWAP waves) or a
-    bottom-fixed turbine (steady, turbulent or .bts wind with a controller). Several
-    bottom-fixed cases also get summary.csv and the Fig. 11 comparison."""
-    from fowtsim.cases.schema import FixedTurbineCase, load_case
+    """Run case files: platform-only (still water, regular or JONSWAP waves), a
+    bottom-fixed turbine (steady, turbulent or .bts wind with a controller) or a floating
+    turbine (wind, waves and controller). Several bottom-fixed cases also get summary.csv
+    and the Fig. 11 comparison; several floating ones floating_summary.csv and the
+    statistics against wind speed per strategy."""
+    from fowtsim.cases.schema import FixedTurbineCase, FloatingTurbineCase, load_case
     from fowtsim.control.schedule import ControlError
     from fowtsim.sim.platform import SimulationUnstable
     from fowtsim.wind.field import WindFieldError
@@ -182,9 +184,18 @@ def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
         cases = [(path, load_case(path)) for path in case_files]
     except _USER_ERRORS as exc:
         _fail(exc)
-    fixed_runs = []
+    fixed_runs, floating_runs = [], []
     for path, case in cases:
-        if isinstance(case, FixedTurbineCase):
+        if isinstance(case, FloatingTurbineCase):
+            from fowtsim.cases.floating_runs import run_floating_case
+
+            with _progress(case.name) as progress:
+                try:
+                    result = run_floating_case(case, out_dir, source=path, progress=progress)
+                except errors as exc:
+                    _fail(exc)
+            floating_runs.append(result)
+        elif isinstance(case, FixedTurbineCase):
             from fowtsim.cases.fixed_runs import run_fixed_case
 
             try:
@@ -205,6 +216,11 @@ def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
         from fowtsim.cases.fixed_runs import summarise_fixed_runs
 
         for f in summarise_fixed_runs(fixed_runs, out_dir):
+            click.echo(f"wrote {f}")
+    if len(floating_runs) > 1:
+        from fowtsim.cases.floating_runs import summarise_floating_runs
+
+        for f in summarise_floating_runs(floating_runs, out_dir):
             click.echo(f"wrote {f}")
 
 

@@ -12,6 +12,10 @@ A platform case::
     waves: {kind: jonswap, hs: 8.5, tp: 13.1, gamma: 2.75, seed: 1}
     hydro: {drag: members}         # members | quadratic (HydroDyn AddBQuad) | none
     mooring: {model: quasi-static} # quasi-static | moordyn | none
+
+A floating turbine adds ``kind: floating-turbine``, the turbine, its rotor discretisation,
+the wind, the controller and a thrust ramp; a bottom-fixed one (``kind: fixed-turbine``)
+has no platform or waves.
 """
 
 from __future__ import annotations
@@ -216,6 +220,29 @@ class FixedTurbineCase(_Strict):
         return self
 
 
+class FloatingTurbineCase(PlatformCase):
+    """A turbine on the floating platform in wind and waves (paper Section 4.2).
+
+    The rotor's loads and, with ``thrust_ramp``, the waves are ramped in; the platform
+    starts from the static equilibrium under the steady rotor loads of the mean wind (or
+    without them when the thrust is ramped in), offset by ``initial``.
+    """
+
+    kind: Literal["floating-turbine"] = Field(description="case kind")
+    turbine: str = Field("IEA-15-240-RWT", description="built-in turbine, an OpenFAST .fst or a windIO .yaml")
+    rotor: Rotor = Rotor()
+    wind: Wind
+    control: Control = Control()
+    thrust_ramp: Time = Field(0.0, ge=0.0, description="time over which the rotor loads on the platform "
+                                                        "are ramped in [s] (the paper's Fig. 13: 100 s)")
+
+    @model_validator(mode="after")
+    def _check_control(self) -> FloatingTurbineCase:
+        if self.control.strategy == "python" and not self.control.python:
+            raise ValueError("control.python ('module:Class') is required for strategy python")
+        return self
+
+
 def _format_error(exc: ValidationError) -> str:
     parts = []
     for err in exc.errors():
@@ -227,11 +254,11 @@ def _format_error(exc: ValidationError) -> str:
     return "; ".join(parts)
 
 
-def parse_case(data: dict, source: str | Path | None = None) -> PlatformCase | FixedTurbineCase:
+def parse_case(data: dict, source: str | Path | None = None) -> PlatformCase | FixedTurbineCase | FloatingTurbineCase:
     """Validate a case given as a dict (the parsed YAML); ``kind`` picks the schema."""
     if not isinstance(data, dict):
         raise InputFileError(source, "a case file must be a mapping of keys to values")
-    kinds = {"platform": PlatformCase, "fixed-turbine": FixedTurbineCase}
+    kinds = {"platform": PlatformCase, "fixed-turbine": FixedTurbineCase, "floating-turbine": FloatingTurbineCase}
     kind = data.get("kind", "platform")
     if kind not in kinds:
         raise InputFileError(source, f"kind: must be one of {', '.join(kinds)}, got {kind!r}")
@@ -241,7 +268,7 @@ def parse_case(data: dict, source: str | Path | None = None) -> PlatformCase | F
         raise InputFileError(source, _format_error(exc)) from None
 
 
-def load_case(path: str | Path) -> PlatformCase | FixedTurbineCase:
+def load_case(path: str | Path) -> PlatformCase | FixedTurbineCase | FloatingTurbineCase:
     """Read and validate a YAML case file."""
     p = Path(path)
     if not p.is_file():

@@ -55,16 +55,23 @@ def static_equilibrium(model: PlatformModel, external: np.ndarray | None = None)
 
 
 def _dataset(model: PlatformModel, it: PlatformIntegrator, n_done: int, meta: dict) -> xr.Dataset:
+    return platform_dataset(model, it.states, it.tensions, n_done, meta)
+
+
+def platform_dataset(model: PlatformModel, states: np.ndarray, tensions: np.ndarray, n_done: int,
+                     meta: dict) -> xr.Dataset:
+    """Platform channels of steps 0..n_done: motions, wave elevation, fairlead tensions;
+    ``meta`` becomes the attributes."""
     t = np.arange(n_done + 1) * model.dt
     data = {}
     for ch in PLATFORM_CHANNELS:
-        data[ch.name] = (("time",), it.states[: n_done + 1, ch.index] * ch.scale,
+        data[ch.name] = (("time",), states[: n_done + 1, ch.index] * ch.scale,
                          {"units": ch.units, "long_name": ch.long_name})
     elevation = model.waves.elevation_series(t.size, model.dt) * model.wave_scale[: t.size]
     data["Wave1Elev"] = (("time",), elevation,
                          {"units": "m", "long_name": "wave elevation at the platform reference point"})
-    for i in range(it.tensions.shape[1]):
-        data[f"FairTen{i + 1}"] = (("time",), it.tensions[: n_done + 1, i] / 1e3,
+    for i in range(tensions.shape[1]):
+        data[f"FairTen{i + 1}"] = (("time",), tensions[: n_done + 1, i] / 1e3,
                                    {"units": "kN", "long_name": f"fairlead tension, line {i + 1}"})
     ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})})
     ds.attrs.update({k: (str(v) if not isinstance(v, (int, float)) else v) for k, v in meta.items()})

@@ -19,12 +19,13 @@ import numpy as np
 import xarray as xr
 
 from fowtsim._numerics import njit
-from fowtsim.aero.rotor import BemtState, RotorDisk, disk_loads_kernel
+from fowtsim.aero.rotor import BemtState, RotorDisk
 from fowtsim.aero.steady import shaft_to_inertial
 from fowtsim.control import controller as ck
 from fowtsim.control.strategies import PaperController
 from fowtsim.model.turbine import Turbine
-from fowtsim.wind.field import WindField, sample_field, sample_work
+from fowtsim.sim.rotor import body_sector_points, disk_area_weights, rotor_aero_step
+from fowtsim.wind.field import WindField, sample_work
 
 WIND_SIGNALS = ("hub", "rotor_average")
 
@@ -42,31 +43,6 @@ FIXED_CHANNELS = (  # name, units, long name, scale from SI
 
 
 @njit
-def fixed_aero_step(t, omega, pitch, wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, sector_xyz,
-                    hub_xyz, rot, area_w, r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s,
-                    n_blades, rho, cl, cd, alpha0, inv_dalpha, phi_state, slope_state, warm, sectors, work,
-                    wind_in, offsets, weights, hub_wind, hub_off, hub_w, wind_shaft, hub):
-    """Wind at the sectors and the hub at time t, then the BEMT at (omega, pitch): writes
-    the hub loads ``hub`` (6,) and returns (hub-point u, disk-averaged u). ``sector_xyz``
-    (3, N_r N_theta) and ``hub_xyz`` (3, 1) are the points' coordinates by axis."""
-    n_r, n_t = phi_state.shape
-    sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, sector_xyz, wind_in, offsets, weights)
-    sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, hub_xyz, hub_wind, hub_off, hub_w)
-    ra = 0.0
-    p = 0
-    for i in range(n_r):
-        for j in range(n_t):
-            ra += area_w[p] * wind_in[p, 0]
-            for k in range(3):
-                wind_shaft[i, j, k] = (rot[0, k] * wind_in[p, 0] + rot[1, k] * wind_in[p, 1]
-                                       + rot[2, k] * wind_in[p, 2])
-            p += 1
-    disk_loads_kernel(wind_shaft, omega, pitch, r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s,
-                      n_blades, rho, cl, cd, alpha0, inv_dalpha, phi_state, slope_state, warm, sectors, work, hub)
-    return hub_wind[0, 0], ra
-
-
-@njit
 def fixed_loop(n_steps, dt, omega0, inertia, gear, efficiency, hub_signal_weight, aero, work_arrays,
                grid, table, param, cstate, out):
     """The compiled loop with the paper's controller; ``aero`` and ``work_arrays`` are the
@@ -78,7 +54,7 @@ def fixed_loop(n_steps, dt, omega0, inertia, gear, efficiency, hub_signal_weight
     for n in range(n_steps + 1):
         pitch = cstate[ck.S_PITCH]
         torque = cstate[ck.S_TORQUE]
-        hh, ra = fixed_aero_step(n * dt, omega, pitch, *aero, n > 0, *work_arrays)
+        hh, ra = rotor_aero_step(n * dt, omega, pitch, *aero, n > 0, *work_arrays)
         signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
         _record(out, n, omega, pitch, torque, efficiency, gear, hub, hh, ra)
         if not np.isfinite(hub[3]) or not (omega > 0.0) or omega > 10.0:
@@ -129,22 +105,20 @@ class FixedTurbine:
         self.wind.check_covers(0.0, rotor.hub_height, rotor.tip_radius)
         rot = shaft_to_inertial(rotor.shaft_tilt)
         apex = np.array([rotor.apex_offset[0], 0.0, rotor.hub_height])
-        pos = self.disk.sector_positions() @ rot.T + apex  # (N_r, N_theta, 3) inertial
-        self.sector_points = pos.reshape(-1, 3)
+        self.sector_xyz = body_sector_points(self.disk.sector_positions(), rot, apex)  # (3, n) inertial
         self.hub_point = apex
         self.rotation = rot
-        w = np.outer(self.disk.r * self.disk.dr, np.full(self.disk.n_azimuth, 2 * np.pi / self.disk.n_azimuth))
-        self.area_weights = (w / w.sum()).ravel()
+        self.area_weights = disk_area_weights(self.disk.r, self.disk.dr, self.disk.n_azimuth)
 
     def _packed(self):
         d, rotor, f = self.disk, self.turbine.rotor, self.wind
         state = BemtState.empty(d)
-        aero = (*f.kernel_args(), np.ascontiguousarray(self.sector_points.T), self.hub_point.reshape(3, 1).copy(),
-                self.rotation, self.area_weights,
+        aero = (*f.kernel_args(), self.sector_xyz, np.zeros_like(self.sector_xyz),
+                self.hub_point.reshape(3, 1).copy(), self.rotation, self.area_weights,
                 d.r, d.dr, d.chord, d.twist, d.sigma_p, d.c_tip, d.c_hub, d.e_n, d.e_t, d.e_s,
                 float(rotor.n_blades), rotor.air_density, d.polars.cl, d.polars.cd, d.polars.alpha0,
                 d.polars.inv_dalpha, state.phi, state.slope)
-        n_pts = self.sector_points.shape[0]
+        n_pts = self.sector_xyz.shape[1]
         work = (state.sectors, state.work, np.empty((n_pts, 3)), *sample_work(n_pts), np.empty((1, 3)),
                 *sample_work(1),
                 np.empty((d.n_radial, d.n_azimuth, 3)), np.zeros(6))
@@ -189,7 +163,7 @@ class FixedTurbine:
         f_prev = 0.0
         for n in range(n_steps + 1):
             t = n * self.dt
-            hh, ra = fixed_aero_step(t, omega, pitch, *aero, n > 0, *work)
+            hh, ra = rotor_aero_step(t, omega, pitch, *aero, n > 0, *work)
             _record(out, n, omega, pitch, torque, eff, gear, hub, hh, ra)
             if not np.isfinite(hub[3]) or not omega > 0.0 or omega > 10.0:
                 return n

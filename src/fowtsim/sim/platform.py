@@ -33,14 +33,15 @@ RUNAWAY = np.array([2000.0, 2000.0, 200.0, 1.2, 1.2, 3.2])  # |xi| beyond these:
 
 
 class SimulationUnstable(RuntimeError):
-    """The simulation produced NaN or a runaway state; carries time, state and the
-    results up to that step."""
+    """The simulation produced NaN or a runaway state; carries time, state, the step
+    index and the results up to that step."""
 
-    def __init__(self, message: str, time: float, state: np.ndarray, partial=None):
+    def __init__(self, message: str, time: float, state: np.ndarray, partial=None, step: int | None = None):
         super().__init__(message)
         self.time = time
         self.state = state
         self.partial = partial
+        self.step = step
 
 
 def wave_ramp_factor(t: np.ndarray, ramp: float) -> np.ndarray:

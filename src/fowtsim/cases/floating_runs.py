@@ -1,0 +1,136 @@
+"""Floating-turbine runs (paper Section 4.2): a validated case to results on disk, and
+the summary of several cases (the statistics of Figs. 19-22, 24, 25 and Tables 5-6).
+
+Every output file is written atomically; a run that goes unstable writes its time
+series up to the failure as ``<name>_failed.nc`` and never replaces an earlier result.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from fowtsim.cases.platform_runs import build_platform, build_waves, write_netcdf, _external_series
+from fowtsim.cases.schema import FloatingTurbineCase
+from fowtsim.cases.turbine_setup import build_controller, build_wind, initial_operating_point, turbine_schedule
+from fowtsim.io.errors import InputFileError
+from fowtsim.io.tables import write_csv
+from fowtsim.io.turbines import load_turbine
+from fowtsim.post.statistics import channel_statistics
+from fowtsim.sim.drivers import static_equilibrium
+from fowtsim.sim.floating import FloatingTurbine
+from fowtsim.sim.platform import PlatformModel, SimulationUnstable
+
+SUMMARY_CHANNELS = ("PtfmSurge", "PtfmHeave", "PtfmPitch", "RotSpeed", "BldPitch1", "GenTq", "GenPwr",
+                    "RotThrust", "RelWindX")
+
+
+@dataclass
+class FloatingRun:
+    case: FloatingTurbineCase
+    dataset: xr.Dataset
+    statistics: dict
+    files: list[Path]
+
+
+def build_floating(case: FloatingTurbineCase, source: Path | None = None) -> tuple[FloatingTurbine, object]:
+    """The coupled model of a case and the operating point it starts from."""
+    turbine = load_turbine(case.turbine)
+    platform, mass = build_platform(case, source)
+    dt = case.time_step
+    waves = build_waves(case, platform.water_depth, dt)
+    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor.n_radial, case.rotor.n_azimuth)
+    wind = build_wind(case.wind, case.duration, dt, turbine.rotor.hub_height, source)
+    try:
+        model = PlatformModel.build(platform, waves, dt=dt, duration=case.duration, drag_model=case.hydro.drag,
+                                    mooring_model=case.mooring.model, radiation_memory=case.hydro.radiation_memory,
+                                    strip_length=case.hydro.strip_length, mass=mass, wave_ramp=case.waves.ramp)
+        controller = build_controller(case.control, dt, turbine, cs, source)
+        sim = FloatingTurbine(turbine, model, disk, wind, controller, case.control.wind_signal,
+                              thrust_ramp=case.thrust_ramp, moordyn_dt=case.mooring.moordyn_dt)
+    except ValueError as exc:
+        raise InputFileError(source, str(exc)) from None
+    mean = case.wind.mean if case.wind.mean is not None else float(wind.propagation_speed)
+    return sim, initial_operating_point(schedule, turbine, mean)
+
+
+def run_floating_case(case: FloatingTurbineCase, out_dir: str | Path | None = None,
+                      source: Path | None = None, progress=None) -> FloatingRun:
+    """Simulate a floating-turbine case; write ``<name>.nc``, ``<name>_statistics.csv``
+    and ``<name>.png`` (platform pitch, rotor speed, blade pitch, thrust: Figs. 13, 15)."""
+    sim, op = build_floating(case, source)
+    model = sim.platform
+    ini = case.initial
+    offset = np.array([ini.surge, ini.sway, ini.heave, *np.deg2rad([ini.roll, ini.pitch, ini.yaw])])
+    q_eq = static_equilibrium(model) if case.thrust_ramp > 0 else \
+        sim.steady_pose(op.rotor_speed, op.pitch, op.generator_torque)
+    meta = {"case": case.name, "case_json": case.model_dump_json(), "mass_preset": case.mass,
+            "mean_wind_speed": float(case.wind.mean if case.wind.mean is not None else sim.wind.propagation_speed),
+            "rated_rotor_speed_rpm": sim.turbine.limits.rated_rotor_speed * 30 / np.pi}
+    out = Path(out_dir) if out_dir is not None else None
+    try:
+        ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q_eq + offset,
+                     external_force=_external_series(case, model.n_steps, model.dt), meta=meta, progress=progress)
+    except SimulationUnstable as exc:
+        if out is not None and exc.partial is not None:
+            out.mkdir(parents=True, exist_ok=True)
+            write_netcdf(exc.partial, out / f"{case.name}_failed.nc")
+        raise
+    finally:
+        if hasattr(sim.controller, "close"):
+            sim.controller.close()
+    stats = channel_statistics(ds, case.output.statistics_after)
+    files: list[Path] = []
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        files.append(write_netcdf(ds, out / f"{case.name}.nc"))
+        files.append(write_csv(stats, out / f"{case.name}_statistics.csv"))
+        if case.output.plots:
+            from fowtsim.plots.floating import plot_floating_series
+
+            files.append(plot_floating_series(ds, out / f"{case.name}.png",
+                                              f"{case.name}: {model.waves.description}"))
+    return FloatingRun(case, ds, stats, files)
+
+
+def summary_rows(runs: list[FloatingRun]) -> dict[str, list]:
+    """Mean, std and max of the summary channels per case, with the overspeed ratio
+    (max rotor speed over rated, minus one: Fig. 25)."""
+    rows: dict[str, list] = {"case": [], "mean_wind_speed": [], "strategy": [], "waves": [], "wind": []}
+    for ch in SUMMARY_CHANNELS:
+        for stat in ("mean", "std", "max"):
+            rows[f"{ch}_{stat}"] = []
+    rows["overspeed_ratio"] = []
+    for run in runs:
+        ds = run.dataset
+        rows["case"].append(run.case.name)
+        rows["mean_wind_speed"].append(float(ds.attrs["mean_wind_speed"]))
+        rows["strategy"].append(run.case.control.strategy)
+        rows["waves"].append(run.case.waves.kind)
+        rows["wind"].append(run.case.wind.kind)
+        window = ds.sel(time=slice(run.case.output.statistics_after, None))
+        for ch in SUMMARY_CHANNELS:
+            x = window[ch].values
+            rows[f"{ch}_mean"].append(float(np.mean(x)))
+            rows[f"{ch}_std"].append(float(np.std(x)))
+            rows[f"{ch}_max"].append(float(np.max(x)))
+        rows["overspeed_ratio"].append(float(np.max(window.RotSpeed.values)) / float(ds.attrs["rated_rotor_speed_rpm"])
+                                       - 1.0)
+    return rows
+
+
+def summarise_floating_runs(runs: list[FloatingRun], out_dir: str | Path, plots: bool = True) -> list[Path]:
+    """``floating_summary.csv`` and, for several cases, the statistics against the mean
+    wind speed, one line per control strategy (Figs. 19, 21, 22, 24, 25)."""
+    rows = summary_rows(runs)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    files = [write_csv(rows, out / "floating_summary.csv")]
+    if plots and len(runs) > 1:
+        from fowtsim.plots.floating import plot_floating_summary
+
+        files.append(plot_floating_summary(rows, out / "floating_statistics.png"))
+    return files

@@ -1,0 +1,88 @@
+"""What the turbine cases share: the wind field, the strategy and the controller of a
+case, and the controller's steady schedule."""
+
+from __future__ import annotations
+
+import importlib
+from pathlib import Path
+
+import numpy as np
+
+from fowtsim.cases.control_study import control_schedule
+from fowtsim.cases.schema import Control, Wind
+from fowtsim.control.schedule import ControlError
+from fowtsim.control.strategies import PaperController, strategy
+from fowtsim.io.turbines import umaine_semi_dir
+from fowtsim.io.turbsim import read_bts
+from fowtsim.wind.field import WindField, steady_field
+from fowtsim.wind.turbulence import TurbulenceSpec, generate_turbulence
+
+
+def build_wind(w: Wind, duration: float, dt: float, hub_height: float, source: Path | None) -> WindField:
+    """The wind field of a case: steady, IEC turbulent over ``duration`` at ``dt``, or a
+    TurbSim file (relative to the case file)."""
+    if w.kind == "steady":
+        return steady_field(w.mean, hub_height, w.shear, duration=1.0, dt=1.0)
+    if w.kind == "turbulent":
+        return generate_turbulence(TurbulenceSpec(
+            mean_speed=w.mean, duration=duration + dt, dt=dt, seed=w.seed,
+            turbulence_class=w.turbulence_class, turbulence_intensity=w.ti, hub_height=hub_height,
+            shear_exponent=w.shear))
+    path = Path(w.file)
+    if not path.is_absolute() and source is not None:
+        path = Path(source).parent / path
+    grid = read_bts(path)
+    return WindField(y=grid.y, z=grid.z, dt=grid.dt, u=grid.u, propagation_speed=grid.hub_speed,
+                     periodic=grid.periodic)
+
+
+def strategy_parameters(c: Control):
+    """The paper-family strategy of a case's control block with its overrides (None for
+    rosco/python). Rates and gains of the case file are in deg/s and deg/(m/s)."""
+    if c.strategy in ("rosco", "python"):
+        return None
+    overrides = dict(c.parameters)
+    for key in ("max_pitch_rate", "constant_k_beta"):
+        if key in overrides:
+            overrides[key] = np.deg2rad(float(overrides[key]))
+    return strategy(c.strategy, **overrides)
+
+
+def turbine_schedule(turbine, c: Control, n_radial: int, n_azimuth: int):
+    """(controller schedule, operating schedule, disk) tuned as the strategy asks."""
+    params = strategy_parameters(c)
+    tuning = {} if params is None else dict(pitch_tuning=(params.pitch_omega, params.pitch_zeta),
+                                            torque_tuning=(params.torque_omega, params.torque_zeta))
+    return control_schedule(turbine, n_radial, n_azimuth, **tuning)
+
+
+def build_controller(c: Control, dt: float, turbine, schedule, source: Path | None):
+    """The controller of a case: the paper's family, ROSCO (default DISCON: the UMaineSemi
+    one shipped with rosco) or a user's class."""
+    if c.strategy == "rosco":
+        from fowtsim.control.rosco_bridge import RoscoController
+
+        discon = Path(c.discon) if c.discon else umaine_semi_dir() / "IEA-15-240-RWT-UMaineSemi_DISCON.IN"
+        if c.discon and not discon.is_absolute() and source is not None:
+            discon = Path(source).parent / discon
+        return RoscoController(discon, dt, turbine.drivetrain.gearbox_ratio,
+                               turbine.drivetrain.generator_efficiency)
+    if c.strategy == "python":
+        module, _, name = c.python.partition(":")
+        try:
+            cls = getattr(importlib.import_module(module), name)
+        except (ImportError, AttributeError) as exc:
+            raise ControlError(f"control.python: cannot import {c.python!r} ({exc})") from None
+        controller = cls(**c.parameters)
+        for method in ("reset", "step"):
+            if not callable(getattr(controller, method, None)):
+                raise ControlError(f"control.python: {c.python} has no {method}() method")
+        return controller
+    return PaperController(turbine, schedule, strategy_parameters(c), dt)
+
+
+def initial_operating_point(schedule, turbine, mean_speed: float):
+    """The steady operating point the runs start from (the mean wind clipped to the
+    operating range)."""
+    lim = turbine.limits
+    return schedule.operating_point(min(max(mean_speed, lim.cut_in_wind_speed), lim.cut_out_wind_speed))

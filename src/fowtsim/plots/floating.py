@@ -1,0 +1,72 @@
+"""Figures of the floating turbine: time series (paper Figs. 13, 15, 16), thrust against
+hub velocity under imposed motion (Figs. 14, 18), and statistics of several cases
+against the mean wind speed, one line per control strategy (Figs. 19-22, 24, 25)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from fowtsim.plots._mpl import pyplot, save_figure
+
+SERIES = ("PtfmPitch", "RelWindX", "BldPitch1", "RotThrust", "RotSpeed", "PtfmSurge")
+
+
+def plot_floating_series(ds, path: str | Path, title: str = "") -> Path:
+    plt = pyplot()
+    t = ds.time.values
+    fig, axes = plt.subplots(3, 2, figsize=(11, 8), sharex=True)
+    for ax, name in zip(axes.flat, SERIES):
+        ax.plot(t, ds[name].values, lw=0.8)
+        ax.set_ylabel(f"{name} [{ds[name].attrs.get('units', '')}]")
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("time [s]")
+    fig.suptitle(f"{title} ({ds.attrs.get('strategy', '')}, {ds.attrs.get('wind_signal', '')} signal)")
+    fig.tight_layout()
+    return save_figure(fig, path)
+
+
+def plot_thrust_loops(datasets: Sequence, labels: Sequence[str], path: str | Path, start: float = 0.0,
+                      title: str = "") -> Path:
+    """Thrust against hub fore-aft velocity, one loop per run (Figs. 14, 18)."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6, 5))
+    for ds, label in zip(datasets, labels):
+        w = ds.sel(time=slice(start, None))
+        ax.plot(w.HubTVxi.values, w.RotThrust.values, lw=1.0, label=label)
+    ax.set_xlabel("hub fore-aft velocity [m/s]")
+    ax.set_ylabel("thrust [kN]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(title)
+    fig.tight_layout()
+    return save_figure(fig, path)
+
+
+def plot_floating_summary(rows: Mapping[str, list], path: str | Path) -> Path:
+    """Platform pitch, rotor speed, power and thrust statistics against the mean wind
+    speed, one line per strategy, and the overspeed ratio with the 20 % threshold."""
+    plt = pyplot()
+    v = np.asarray(rows["mean_wind_speed"], float)
+    strategies = list(dict.fromkeys(rows["strategy"]))
+    panels = [("PtfmPitch_mean", "pitch mean [deg]"), ("PtfmPitch_std", "pitch std [deg]"),
+              ("PtfmPitch_max", "pitch max [deg]"), ("RotThrust_max", "thrust max [kN]"),
+              ("RotSpeed_mean", "rotor speed mean [rpm]"), ("RotSpeed_std", "rotor speed std [rpm]"),
+              ("GenPwr_mean", "power mean [kW]"), ("overspeed_ratio", "overspeed ratio [-]")]
+    fig, axes = plt.subplots(2, 4, figsize=(15, 7))
+    for ax, (key, label) in zip(axes.flat, panels):
+        for name in strategies:
+            sel = np.array([s == name for s in rows["strategy"]])
+            order = np.argsort(v[sel])
+            ax.plot(v[sel][order], np.asarray(rows[key], float)[sel][order], "o-", label=name)
+        if key == "overspeed_ratio":
+            ax.axhline(0.2, color="k", ls="--", lw=0.8)
+        ax.set_ylabel(label)
+        ax.set_xlabel("mean wind speed [m/s]")
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=8)
+    fig.tight_layout()
+    return save_figure(fig, path)

@@ -1,0 +1,603 @@
+"""The floating turbine in the time domain: Eq. (1) with the hydrodynamic and mooring
+loads of Section 2.1 and the rotor loads of Section 2.2, Eq. (9) for the rotor speed,
+and the controller of Section 2.3 with its platform-motion feedback (Eqs. 21-31), in
+one compiled loop.
+
+State y = (xi, xi', Omega) (13,). One step t_n -> t_{n+1}, on the step contract of
+:mod:`fowtsim.sim.integrators` (ABM4, PECE), with the commands (beta_n, tau_n) of the
+controller held over the step:
+
+1. P: predict y to t_{n+1};
+2. the rotor at the predicted state: sector poses and velocities, wind at the moving
+   sectors minus their velocity, BEMT at (Omega, beta_n) -- once per step, like the wave
+   excitation (the predicted and corrected states differ by O(dt^5));
+3. its loads on the platform (times the thrust ramp) join the loads held over the step
+   (radiation memory of past velocities, excitation at the instantaneous position);
+4. E: hydrostatics, radiation, drag and mooring at the predicted state; Omega' =
+   (tau_a - G tau_g,n) / I_r;
+5. C, E: correct, loads at the corrected state, history;
+6. the controller at t_{n+1} measures Omega_{n+1}, the wind signal (HHwind or RAwind of
+   the free wind) and the hub fore-aft velocity (the exact one, xi_1' + w x r_hub; the
+   paper's Eq. 23 is its small-angle form) and sets (beta_{n+1}, tau_{n+1}).
+
+The paper's controller runs inside the compiled loop; ROSCO, a user's controller or
+MoorDyn lines step the same compiled step from Python.
+"""
+
+from __future__ import annotations
+
+import time as _time
+from dataclasses import dataclass
+
+import numpy as np
+import xarray as xr
+
+from fowtsim._numerics import njit
+from fowtsim.aero.rotor import BemtState, RotorDisk
+from fowtsim.aero.steady import shaft_to_inertial
+from fowtsim.control import controller as ck
+from fowtsim.control.strategies import PaperController
+from fowtsim.model.turbine import Turbine
+from fowtsim.sim.drivers import platform_dataset, static_equilibrium
+from fowtsim.sim.integrators import AB, AM, HISTORY, abm_correct, abm_predict, push_history
+from fowtsim.sim.platform import (RUNAWAY, PlatformModel, SimulationUnstable, _derivative,
+                                  platform_initial_loads, platform_loads, step_loads, wave_ramp_factor)
+from fowtsim.sim.rotor import (body_sector_points, disk_area_weights, rotor_aero_step, rotor_platform_loads,
+                               rotor_pose)
+from fowtsim.wind.field import WindField, sample_work
+
+WIND_SIGNALS = ("hub", "rotor_average")
+N_STATE = 13
+OMEGA = 12
+MAX_ROTOR_SPEED = 10.0  # rad/s: beyond this the rotor has run away
+
+ROTOR_CHANNELS = (  # name, units, long name, scale from SI
+    ("RotSpeed", "rpm", "rotor speed", 30.0 / np.pi),
+    ("BldPitch1", "deg", "blade pitch", 180.0 / np.pi),
+    ("GenTq", "kN m", "generator torque", 1e-3),
+    ("GenPwr", "kW", "generator power", 1e-3),
+    ("RotThrust", "kN", "rotor thrust (along the shaft)", 1e-3),
+    ("RotTorq", "kN m", "aerodynamic rotor torque", 1e-3),
+    ("Wind1VelX", "m/s", "hub-height wind (HHwind) at the moving hub", 1.0),
+    ("RAwind", "m/s", "rotor-disk-averaged wind (Eq. 33) over the moving disk", 1.0),
+    ("WindOp", "m/s", "operating-point wind of the controller", 1.0),
+    ("HubTVxi", "m/s", "hub fore-aft velocity (Eq. 23)", 1.0),
+    ("RelWindX", "m/s", "relative wind at the hub, HHwind minus hub fore-aft velocity", 1.0),
+)
+C_OMEGA, C_PITCH, C_TORQUE, C_POWER, C_THRUST, C_AERO_TORQUE, C_HH, C_RA, C_WIND_OP, C_XDOT, C_REL = \
+    range(len(ROTOR_CHANNELS))
+
+STATUS_TEXT = {1: "non-finite or runaway platform state", 2: "a mooring line failed to converge",
+               3: "rotor run away or non-finite rotor loads"}
+
+
+@njit
+def floating_rotor(t, y, pitch, torque, scale, warm, pose, aero, aero_work, gear, rotor_force):
+    """Rotor pose, inflow and BEMT for state y at time t; writes the rotor's loads on the
+    platform ``rotor_force`` (6,) and returns (HHwind, RAwind, hub fore-aft velocity).
+    ``warm``: start the BEMT from the previous step's solution."""
+    body_points, apex_body, shaft_body, platform_rot, sector_xyz, sector_vel, hub_xyz, hub_vel, rot = pose
+    rotor_pose(y[:6], y[6:12], body_points, apex_body, shaft_body, platform_rot, sector_xyz, sector_vel,
+               hub_xyz, hub_vel, rot)
+    hh, ra = rotor_aero_step(t, y[OMEGA], pitch, *aero, warm, *aero_work)
+    hub = aero_work[-1]
+    rotor_platform_loads(hub, gear * torque, rot, hub_xyz, y[:6], scale, rotor_force)
+    return hh, ra, hub_vel[0]
+
+
+@njit
+def floating_step(n, dt, y, f_hist, n_hist, vel_hist, head, hv, pitch, torque, external, ramp, platform,
+                  pose, aero, aero_work, drive, scratch, rec_y, rec_rotor, rec_tension):
+    """Advance the floating turbine from step n to n + 1 with the commands (pitch, torque)
+    held; records row n + 1. Returns (n_hist, head, status, HHwind, RAwind, hub fore-aft
+    velocity), status 0 ok, 1 platform runaway, 2 mooring failure, 3 rotor runaway."""
+    inv_mass, body, extra, exc, rad, drag, moor = platform
+    inertia, gear, efficiency = drive
+    y_pred, y_new, f_pred, f_new, held, force, rotor_force, rot, work, tension = scratch
+    hub = aero_work[-1]
+    t_next = (n + 1) * dt
+    abm_predict(y, f_hist, n_hist, dt, AB, y_pred)
+    hh, ra, xdot = floating_rotor(t_next, y_pred, pitch, torque, ramp[n + 1], True, pose, aero, aero_work, gear,
+                                  rotor_force)
+    for i in range(6):
+        rotor_force[i] += external[i]
+    step_loads(t_next, n + 1, y_pred, exc, rad, vel_hist, head, rotor_force, held)
+    omega_dot = (hub[3] - gear * torque) / inertia
+    ok = platform_loads(n + 1, y_pred[:12], body, extra, rad, drag, moor, held, hv, tension, rot, work, force)
+    _derivative(y_pred, force, inv_mass, f_pred)
+    f_pred[OMEGA] = omega_dot
+    abm_correct(y, f_pred, f_hist, n_hist, dt, AM, y_new)
+    ok = ok and platform_loads(n + 1, y_new[:12], body, extra, rad, drag, moor, held, hv, tension, rot, work,
+                               force)
+    _derivative(y_new, force, inv_mass, f_new)
+    f_new[OMEGA] = omega_dot
+    push_history(f_hist, f_new)
+    n_hist = min(n_hist + 1, HISTORY)
+    for i in range(N_STATE):
+        y[i] = y_new[i]
+    n_lags = vel_hist.shape[0]
+    for i in range(6):
+        vel_hist[head, i] = y[6 + i]
+    head = (head + 1) % n_lags
+    _record(n + 1, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_y, rec_rotor)
+    for i in range(tension.size):
+        rec_tension[n + 1, i] = tension[i]
+    status = 0
+    for i in range(6):
+        if not (abs(y[i]) < RUNAWAY[i]) or not np.isfinite(y[6 + i]):
+            status = 1
+    if status == 0 and not ok:
+        status = 2
+    if status == 0 and (not np.isfinite(hub[3]) or not (0.0 < y[OMEGA] < MAX_ROTOR_SPEED)):
+        status = 3
+    return n_hist, head, status, hh, ra, xdot
+
+
+@njit
+def _record(k, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_y, rec_rotor):
+    for i in range(N_STATE):
+        rec_y[k, i] = y[i]
+    _record_rotor(k, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_rotor)
+
+
+@njit
+def _record_rotor(k, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_rotor):
+    rec_rotor[k, C_OMEGA] = y[OMEGA]
+    rec_rotor[k, C_PITCH] = pitch
+    rec_rotor[k, C_TORQUE] = torque
+    rec_rotor[k, C_POWER] = efficiency * torque * gear * y[OMEGA]
+    rec_rotor[k, C_THRUST] = hub[0]
+    rec_rotor[k, C_AERO_TORQUE] = hub[3]
+    rec_rotor[k, C_HH] = hh
+    rec_rotor[k, C_RA] = ra
+    rec_rotor[k, C_XDOT] = xdot
+    rec_rotor[k, C_REL] = hh - xdot
+
+
+@njit
+def floating_loop(first, last, dt, y, f_hist, n_hist, vel_hist, head, hv, external, ramp, platform, pose,
+                  aero, aero_work, drive, scratch, rec_y, rec_rotor, rec_tension, hub_signal_weight, grid,
+                  table, param, cstate):
+    """Steps first -> last with the paper's controller in the loop. Returns (steps done,
+    n_hist, head, status)."""
+    cmd = np.zeros(4)
+    for n in range(first, last):
+        pitch = cstate[ck.S_PITCH]
+        torque = cstate[ck.S_TORQUE]
+        n_hist, head, status, hh, ra, xdot = floating_step(
+            n, dt, y, f_hist, n_hist, vel_hist, head, hv, pitch, torque, external[n + 1], ramp, platform,
+            pose, aero, aero_work, drive, scratch, rec_y, rec_rotor, rec_tension)
+        if status != 0:
+            return n + 1 - first, n_hist, head, status
+        signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
+        ck.controller_step(y[OMEGA], signal, xdot, grid, table, param, cstate, cmd)
+        rec_rotor[n + 1, C_WIND_OP] = cmd[2]
+    return last - first, n_hist, head, 0
+
+
+@njit
+def floating_initial(y, pitch, torque, scale, external, hv, platform, pose, aero, aero_work, drive, rec_y,
+                     rec_rotor, rec_tension, f0):
+    """Rotor (cold BEMT) and platform loads at t = 0; the first derivative ``f0`` and row 0.
+    Returns (ok, HHwind, RAwind, hub fore-aft velocity)."""
+    inv_mass, body, extra, exc, rad, drag, moor = platform
+    inertia, gear, efficiency = drive
+    rotor_force = np.zeros(6)
+    hh, ra, xdot = floating_rotor(0.0, y, pitch, torque, scale, False, pose, aero, aero_work, gear, rotor_force)
+    for i in range(6):
+        rotor_force[i] += external[i]
+    force = np.zeros(6)
+    ok, tension = platform_initial_loads(y[:12], body, extra, exc, rad, drag, moor, rotor_force, hv, force)
+    hub = aero_work[-1]
+    _derivative(y, force, inv_mass, f0)
+    f0[OMEGA] = (hub[3] - gear * torque) / inertia
+    _record(0, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_y, rec_rotor)
+    for i in range(tension.size):
+        rec_tension[0, i] = tension[i]
+    return ok, hh, ra, xdot
+
+
+class RotorOnPlatform:
+    """The rotor's geometry in the platform frame and its packing for the compiled step."""
+
+    def __init__(self, turbine: Turbine, disk: RotorDisk, wind: WindField):
+        rotor = turbine.rotor
+        wind.check_covers(0.0, rotor.hub_height, rotor.tip_radius)
+        self.turbine, self.disk, self.wind = turbine, disk, wind
+        self.shaft_body = shaft_to_inertial(rotor.shaft_tilt)
+        self.apex_body = np.array([rotor.apex_offset[0], 0.0, rotor.hub_height])
+        self.body_points = body_sector_points(disk.sector_positions(), self.shaft_body, self.apex_body)
+        self.area_weights = disk_area_weights(disk.r, disk.dr, disk.n_azimuth)
+
+    def packed(self) -> tuple:
+        """(pose, aero, work, drive) argument tuples; fresh work arrays and BEMT memory."""
+        d, rotor, f = self.disk, self.turbine.rotor, self.wind
+        n_pts = self.body_points.shape[1]
+        sector_xyz = self.body_points.copy()
+        sector_vel = np.zeros_like(sector_xyz)
+        hub_xyz = self.apex_body.reshape(3, 1).copy()
+        rot = self.shaft_body.copy()
+        pose = (self.body_points, self.apex_body, self.shaft_body, np.empty((3, 3)), sector_xyz, sector_vel,
+                hub_xyz, np.zeros(3), rot)
+        state = BemtState.empty(d)
+        aero = (*f.kernel_args(), sector_xyz, sector_vel, hub_xyz, rot, self.area_weights,
+                d.r, d.dr, d.chord, d.twist, d.sigma_p, d.c_tip, d.c_hub, d.e_n, d.e_t, d.e_s,
+                float(rotor.n_blades), rotor.air_density, d.polars.cl, d.polars.cd, d.polars.alpha0,
+                d.polars.inv_dalpha, state.phi, state.slope)
+        work = (state.sectors, state.work, np.empty((n_pts, 3)), *sample_work(n_pts), np.empty((1, 3)),
+                *sample_work(1), np.empty((d.n_radial, d.n_azimuth, 3)), np.zeros(6))
+        drive = self.turbine.drivetrain
+        return pose, aero, work, (float(self.turbine.rotor_inertia), float(drive.gearbox_ratio),
+                                  float(drive.generator_efficiency))
+
+    def loads_at(self, q: np.ndarray, v: np.ndarray | None, rotor_speed: float, pitch: float,
+                 torque: float, time: float = 0.0) -> RotorLoads:
+        """The rotor at platform pose q with rates v (default at rest) at ``time``: its loads
+        on the platform, the hub loads in the shaft frame, HHwind, RAwind and the hub
+        fore-aft velocity; a cold BEMT solve."""
+        pose, aero, work, drive = self.packed()
+        y = np.zeros(N_STATE)
+        y[:6] = q
+        if v is not None:
+            y[6:12] = v
+        y[OMEGA] = rotor_speed
+        out = np.zeros(6)
+        hh, ra, xdot = floating_rotor(float(time), y, float(pitch), float(torque), 1.0, False, pose, aero, work,
+                                      drive[1], out)
+        return RotorLoads(platform=out, hub=work[-1].copy(), hub_wind=hh, rotor_average_wind=ra, hub_velocity=xdot)
+
+
+@dataclass(frozen=True)
+class RotorLoads:
+    platform: np.ndarray
+    hub: np.ndarray
+    hub_wind: float
+    rotor_average_wind: float
+    hub_velocity: float
+
+
+@dataclass
+class FloatingTurbine:
+    """A turbine on a floating platform, its wind, its sea and its controller.
+
+    Parameters
+    ----------
+    turbine : the rotor, drivetrain and limits (its hub height is above the platform's
+        reference point, the still-water level).
+    platform : the packed platform model (sea state, time step and duration included);
+        its mass is the whole system's, RNA and tower included.
+    disk : the rotor discretised into sectors.
+    wind : the wind field; it must cover the rotor at rest.
+    controller : a :class:`PaperController` (compiled loop) or any object with
+        ``reset``/``step`` (ROSCO, a user's controller; stepped from Python).
+    wind_signal : ``"rotor_average"`` (RAwind) or ``"hub"`` (HHwind) for the controller.
+    thrust_ramp : the rotor loads on the platform are ramped in over this time [s] with
+        (1 - cos)/2, from the equilibrium without them (the paper's Fig. 13 uses 100 s);
+        0 starts from the equilibrium under the steady rotor loads.
+    moordyn_dt : MoorDyn's internal step when the platform model uses MoorDyn lines.
+    """
+
+    turbine: Turbine
+    platform: PlatformModel
+    disk: RotorDisk
+    wind: WindField
+    controller: object
+    wind_signal: str = "rotor_average"
+    thrust_ramp: float = 0.0
+    moordyn_dt: float = 0.001
+
+    def __post_init__(self) -> None:
+        if self.wind_signal not in WIND_SIGNALS:
+            raise ValueError(f"wind signal must be one of {WIND_SIGNALS}, got {self.wind_signal!r}")
+        if self.thrust_ramp < 0:
+            raise ValueError(f"thrust ramp must be >= 0 s, got {self.thrust_ramp}")
+        if isinstance(self.controller, PaperController) and abs(self.controller.dt - self.platform.dt) > 1e-12:
+            raise ValueError(f"controller time step {self.controller.dt} s differs from the simulation step "
+                             f"{self.platform.dt} s")
+        self.rotor = RotorOnPlatform(self.turbine, self.disk, self.wind)
+        self.apex_body = self.rotor.apex_body
+        self.ramp = wave_ramp_factor(np.arange(self.platform.n_steps + 1) * self.platform.dt, self.thrust_ramp)
+
+    def _packed(self):
+        pose, aero, work, drive = self.rotor.packed()
+        scratch = (np.empty(N_STATE), np.empty(N_STATE), np.empty(N_STATE), np.empty(N_STATE), np.zeros(6),
+                   np.zeros(6), np.zeros(6), np.empty((3, 3)), np.empty(6), np.zeros(self.platform.lines.n_lines))
+        return pose, aero, work, drive, scratch
+
+    # -- set-up ------------------------------------------------------------------------
+    def rotor_loads_at(self, q: np.ndarray, rotor_speed: float, pitch: float, torque: float) -> np.ndarray:
+        """The rotor's loads on the platform (6,) at rest at pose q at t = 0, with the
+        generator reaction ``torque`` (steady: the aerodynamic torque)."""
+        return self.rotor.loads_at(q, None, rotor_speed, pitch, torque).platform
+
+    def steady_pose(self, rotor_speed: float, pitch: float, torque: float, iterations: int = 3) -> np.ndarray:
+        """The static equilibrium under the rotor's steady loads (fixed-point iteration:
+        the loads depend on the pose through the rotor's tilt and height)."""
+        q = static_equilibrium(self.platform)
+        for _ in range(iterations):
+            q = static_equilibrium(self.platform, self.rotor_loads_at(q, rotor_speed, pitch, torque))
+        return q
+
+    # -- running -----------------------------------------------------------------------
+    def run(self, rotor_speed: float, pitch: float, torque: float, q0: np.ndarray | None = None,
+            v0: np.ndarray | None = None, external_force: np.ndarray | None = None, meta: dict | None = None,
+            progress=None, chunk: int = 5000) -> xr.Dataset:
+        """Simulate the platform model's duration from rotor speed [rad/s], pitch [rad] and
+        generator torque [N m]; the platform starts at rest at ``q0`` (default: the static
+        equilibrium under the steady rotor loads, or without them when the thrust is
+        ramped in). Raises :class:`SimulationUnstable` with the results up to the failure
+        in ``.partial``."""
+        started = _time.perf_counter()
+        model = self.platform
+        n = model.n_steps
+        if q0 is None:
+            q0 = static_equilibrium(model) if self.thrust_ramp > 0 else self.steady_pose(rotor_speed, pitch, torque)
+        external = np.zeros((n + 1, 6)) if external_force is None else \
+            np.ascontiguousarray(np.broadcast_to(external_force, (n + 1, 6)), float).copy()
+        y = np.zeros(N_STATE)
+        y[:6] = q0
+        if v0 is not None:
+            y[6:12] = v0
+        y[OMEGA] = rotor_speed
+        rec_y = np.full((n + 1, N_STATE), np.nan)
+        rec_rotor = np.full((n + 1, len(ROTOR_CHANNELS)), np.nan)
+        n_lines = len(model.platform.mooring.lines) if model.mooring_model == "moordyn" else model.lines.n_lines
+        rec_tension = np.full((n + 1, n_lines), np.nan)
+        pose, aero, work, drive, scratch = self._packed()
+        platform = model.packed()
+        self.controller.reset(0.0, rotor_speed, pitch, torque)
+        meta = dict(meta or {})
+        name = getattr(getattr(self.controller, "params", None), "name", type(self.controller).__name__)
+        meta.update(turbine=self.turbine.name, strategy=name, wind_signal=self.wind_signal,
+                    thrust_ramp=self.thrust_ramp, n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth)
+        state = _LoopState(y, np.zeros((HISTORY, N_STATE)), model.lines.warm_start(),
+                           model.radiation.empty_history())
+        try:
+            if model.mooring_model == "moordyn":
+                done = self._python_loop(state, pitch, torque, external, platform, pose, aero, work, drive, scratch,
+                                         rec_y, rec_rotor, rec_tension, progress)
+            else:
+                self._initial(state, pitch, torque, external, platform, pose, aero, work, drive, rec_y, rec_rotor,
+                              rec_tension)
+                if isinstance(self.controller, PaperController):
+                    done = self._compiled_loop(state, external, platform, pose, aero, work, drive, scratch, rec_y,
+                                               rec_rotor, rec_tension, progress, chunk)
+                else:
+                    done = self._python_loop(state, pitch, torque, external, platform, pose, aero, work, drive,
+                                             scratch, rec_y, rec_rotor, rec_tension, progress, initialised=True)
+        except SimulationUnstable as exc:
+            exc.partial = self._dataset(rec_y, rec_rotor, rec_tension, exc.step, meta)
+            raise
+        meta["wall_time_s"] = round(_time.perf_counter() - started, 3)
+        return self._dataset(rec_y, rec_rotor, rec_tension, done, meta)
+
+    def _initial(self, st, pitch, torque, external, platform, pose, aero, work, drive, rec_y, rec_rotor,
+                 rec_tension):
+        f0 = np.zeros(N_STATE)
+        ok, hh, ra, xdot = floating_initial(st.y, float(pitch), float(torque), self.ramp[0], external[0], st.hv, platform,
+                                            pose, aero, work, drive, rec_y, rec_rotor, rec_tension, f0)
+        if not ok:
+            raise SimulationUnstable("mooring did not converge at the initial pose", 0.0, st.y.copy(), step=0)
+        push_history(st.f_hist, f0)
+        st.n_hist = 1
+        rec_rotor[0, C_WIND_OP] = np.nan
+        st.signal = hh if self.wind_signal == "hub" else ra
+        st.xdot = xdot
+
+    def _fail(self, status: int, step: int, y: np.ndarray):
+        t = step * self.platform.dt
+        raise SimulationUnstable(f"simulation unstable at t = {t:.3f} s: {STATUS_TEXT[status]}; platform state "
+                                 f"{np.array2string(y[:6], precision=4)}, rotor speed {y[OMEGA]:.4f} rad/s",
+                                 t, y.copy(), step=step)
+
+    def _compiled_loop(self, st, external, platform, pose, aero, work, drive, scratch, rec_y, rec_rotor,
+                       rec_tension, progress, chunk) -> int:
+        model = self.platform
+        grid, table, param, cstate = self.controller.packed()
+        weight = 1.0 if self.wind_signal == "hub" else 0.0
+        k = 0
+        while k < model.n_steps:
+            last = min(k + chunk, model.n_steps)
+            done, st.n_hist, st.head, status = floating_loop(
+                k, last, model.dt, st.y, st.f_hist, st.n_hist, st.vel_hist, st.head, st.hv, external, self.ramp,
+                platform, pose, aero, work, drive, scratch, rec_y, rec_rotor, rec_tension, weight, grid, table,
+                param, cstate)
+            k += done
+            if status:
+                self._fail(status, k, st.y)
+            if progress is not None:
+                progress(k, model.n_steps)
+        return k
+
+    def _python_loop(self, st, pitch, torque, external, platform, pose, aero, work, drive, scratch, rec_y,
+                     rec_rotor, rec_tension, progress, initialised: bool = False) -> int:
+        """Each step from Python: a controller with ``step`` (ROSCO, a user's), and/or
+        MoorDyn lines advanced to the predicted state, their loads through ``external``."""
+        model = self.platform
+        dt = model.dt
+        pitch, torque = float(pitch), float(torque)
+        moordyn = None
+        if model.mooring_model == "moordyn":
+            from fowtsim.mooring.moordyn_bridge import MoorDynMooring
+
+            moordyn = MoorDynMooring(model.platform.mooring, dt_mooring=self.moordyn_dt)
+        rosco_motion = getattr(self.controller, "set_platform_motion", None)
+        y_pred = np.empty(N_STATE)
+        try:
+            if moordyn is not None:
+                external = external.copy()
+                external[0] += moordyn.initialise(st.y[:6], st.y[6:12])
+                rec_tension[0] = moordyn.fairlead_tensions()
+            if not initialised:
+                self._initial(st, pitch, torque, external, platform, pose, aero, work, drive, rec_y, rec_rotor,
+                              rec_tension)
+            for n in range(model.n_steps):
+                if moordyn is not None:
+                    abm_predict(st.y, st.f_hist, st.n_hist, dt, AB, y_pred)
+                    external[n + 1] += moordyn.step(y_pred[:6], y_pred[6:12], n * dt, dt)
+                st.n_hist, st.head, status, hh, ra, xdot = floating_step(
+                    n, dt, st.y, st.f_hist, st.n_hist, st.vel_hist, st.head, st.hv, pitch, torque, external[n + 1],
+                    self.ramp, platform, pose, aero, work, drive, scratch, rec_y, rec_rotor, rec_tension)
+                if moordyn is not None:
+                    rec_tension[n + 1] = moordyn.fairlead_tensions()
+                if status:
+                    self._fail(status, n + 1, st.y)
+                signal = hh if self.wind_signal == "hub" else ra
+                if rosco_motion is not None:
+                    acc = st.f_hist[0]
+                    rosco_motion(acc[6] + self.apex_body[2] * acc[10], acc[10])
+                new = self.controller.step((n + 1) * dt, st.y[OMEGA], signal, xdot, pitch, torque)
+                pitch, torque = float(new[0]), float(new[1])
+                rec_rotor[n + 1, C_WIND_OP] = signal
+                if progress is not None and (n + 1) % 200 == 0:
+                    progress(n + 1, model.n_steps)
+        finally:
+            if moordyn is not None:
+                moordyn.close()
+        return model.n_steps
+
+    def _dataset(self, rec_y, rec_rotor, rec_tension, n_done: int, meta: dict) -> xr.Dataset:
+        ds = platform_dataset(self.platform, rec_y[:, :12], rec_tension, n_done, meta)
+        for k, (name, units, long, scale) in enumerate(ROTOR_CHANNELS):
+            ds[name] = (("time",), rec_rotor[: n_done + 1, k] * scale, {"units": units, "long_name": long})
+        return ds
+
+
+@dataclass
+class _LoopState:
+    """What the loop carries between calls: state, derivative history, mooring warm
+    start, radiation velocity history."""
+
+    y: np.ndarray
+    f_hist: np.ndarray
+    hv: np.ndarray
+    vel_hist: np.ndarray
+    n_hist: int = 0
+    head: int = 0
+    signal: float = 0.0
+    xdot: float = 0.0
+
+
+@njit
+def imposed_motion_loop(n_steps, dt, q_series, v_series, omega0, pose, aero, aero_work, drive, hub_signal_weight,
+                        grid, table, param, cstate, rec_rotor, rec_force):
+    """The rotor and the paper's controller on a platform whose motion is prescribed
+    (q, v at every step): Eq. (9) by Adams-Bashforth 2, the BEMT once per step, as in the
+    bottom-fixed loop. Records the rotor channels and the rotor's loads on the platform.
+    Returns the number of steps recorded."""
+    inertia, gear, efficiency = drive
+    hub = aero_work[-1]
+    y = np.zeros(N_STATE)
+    cmd = np.zeros(4)
+    rotor_force = np.zeros(6)
+    omega = omega0
+    f_prev = 0.0
+    for n in range(n_steps + 1):
+        pitch = cstate[ck.S_PITCH]
+        torque = cstate[ck.S_TORQUE]
+        for i in range(6):
+            y[i] = q_series[n, i]
+            y[6 + i] = v_series[n, i]
+        y[OMEGA] = omega
+        hh, ra, xdot = floating_rotor(n * dt, y, pitch, torque, 1.0, n > 0, pose, aero, aero_work, gear, rotor_force)
+        _record_rotor(n, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_rotor)
+        for i in range(6):
+            rec_force[n, i] = rotor_force[i]
+        if not np.isfinite(hub[3]) or not (0.0 < omega < MAX_ROTOR_SPEED):
+            return n
+        signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
+        ck.controller_step(omega, signal, xdot, grid, table, param, cstate, cmd)
+        rec_rotor[n, C_WIND_OP] = cmd[2]
+        f = (hub[3] - gear * torque) / inertia
+        if n == 0:
+            omega += dt * f
+        else:
+            omega += dt * (1.5 * f - 0.5 * f_prev)
+        f_prev = f
+    return n_steps + 1
+
+
+def harmonic_motion(dof: str, amplitude: float, frequency: float, n_steps: int, dt: float,
+                    about_height: float = 0.0, ramp_cycles: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """Platform poses and rates (n_steps + 1, 6) of a sinusoidal motion A sin(2 pi f t) in
+    one DOF (m, or rad for rotations), ramped in over ``ramp_cycles`` periods.
+
+    A rotation turns the platform about the point ``about_height`` [m] on its centreline
+    (the paper rotates about the system's CoM), so the reference point moves too.
+    """
+    from fowtsim.model.platform import DOF_NAMES
+
+    if dof not in DOF_NAMES:
+        raise ValueError(f"dof must be one of {DOF_NAMES}, got {dof!r}")
+    if not frequency > 0:
+        raise ValueError(f"frequency must be positive, got {frequency}")
+    k = DOF_NAMES.index(dof)
+    t = np.arange(n_steps + 1) * dt
+    w = 2 * np.pi * frequency
+    t_ramp = ramp_cycles / frequency
+    ramp = wave_ramp_factor(t, t_ramp)
+    ramp_rate = np.zeros_like(t)
+    if t_ramp > 0:
+        inside = t < t_ramp
+        ramp_rate[inside] = 0.5 * np.pi / t_ramp * np.sin(np.pi * t[inside] / t_ramp)
+    a = amplitude * ramp * np.sin(w * t)
+    a_dot = amplitude * (ramp * w * np.cos(w * t) + ramp_rate * np.sin(w * t))
+    q = np.zeros((t.size, 6))
+    v = np.zeros((t.size, 6))
+    q[:, k] = a
+    v[:, k] = a_dot
+    if k in (3, 4) and about_height != 0.0:
+        # the reference point on a circle about (0, 0, about_height): for pitch it moves
+        # by -h sin(a) in x and h (1 - cos a) in z (roll: +h sin(a) in y)
+        h = about_height
+        lateral = -h * np.sin(a) if k == 4 else h * np.sin(a)
+        j = 0 if k == 4 else 1
+        q[:, j] = lateral
+        v[:, j] = (-h if k == 4 else h) * np.cos(a) * a_dot
+        q[:, 2] = h * (1 - np.cos(a))
+        v[:, 2] = h * np.sin(a) * a_dot
+    return q, v
+
+
+def imposed_motion(turbine: Turbine, disk: RotorDisk, wind: WindField, controller: PaperController,
+                   q: np.ndarray, v: np.ndarray, dt: float, rotor_speed: float, pitch: float, torque: float,
+                   wind_signal: str = "rotor_average") -> xr.Dataset:
+    """The rotor and the paper's controller on a platform moving as prescribed by poses
+    ``q`` and rates ``v`` (n + 1, 6) at step dt (the paper's Fig. 14): rotor channels, the
+    imposed motion and the rotor's loads on the platform reference point."""
+    if not isinstance(controller, PaperController):
+        raise TypeError("imposed motion runs the paper's controller family (compiled loop)")
+    if wind_signal not in WIND_SIGNALS:
+        raise ValueError(f"wind signal must be one of {WIND_SIGNALS}, got {wind_signal!r}")
+    q = np.ascontiguousarray(q, float)
+    v = np.ascontiguousarray(v, float)
+    if q.shape != v.shape or q.ndim != 2 or q.shape[1] != 6:
+        raise ValueError(f"q and v must both have shape (n + 1, 6), got {q.shape} and {v.shape}")
+    n_steps = q.shape[0] - 1
+    rotor = RotorOnPlatform(turbine, disk, wind)
+    pose, aero, work, drive = rotor.packed()
+    rec_rotor = np.full((n_steps + 1, len(ROTOR_CHANNELS)), np.nan)
+    rec_force = np.full((n_steps + 1, 6), np.nan)
+    controller.reset(0.0, rotor_speed, pitch, torque)
+    grid, table, param, cstate = controller.packed()
+    done = imposed_motion_loop(n_steps, dt, q, v, float(rotor_speed), pose, aero, work, drive,
+                               1.0 if wind_signal == "hub" else 0.0, grid, table, param, cstate, rec_rotor, rec_force)
+    if done < n_steps + 1:
+        raise RuntimeError(f"rotor run away or non-finite loads at t = {done * dt:.2f} s under imposed motion")
+    from fowtsim.sim.state import PLATFORM_CHANNELS
+
+    t = np.arange(n_steps + 1) * dt
+    data = {}
+    for ch in PLATFORM_CHANNELS:
+        series = q[:, ch.index] if ch.index < 6 else v[:, ch.index - 6]
+        data[ch.name] = (("time",), series * ch.scale, {"units": ch.units, "long_name": f"imposed {ch.long_name}"})
+    for k, (name, units, long, scale) in enumerate(ROTOR_CHANNELS):
+        data[name] = (("time",), rec_rotor[:, k] * scale, {"units": units, "long_name": long})
+    for k, name in enumerate(("RotFxi", "RotFyi", "RotFzi", "RotMxi", "RotMyi", "RotMzi")):
+        unit = "kN" if k < 3 else "kN m"
+        data[name] = (("time",), rec_force[:, k] * 1e-3,
+                      {"units": unit, "long_name": "rotor load on the platform reference point, inertial axes"})
+    ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})})
+    name = getattr(getattr(controller, "params", None), "name", "controller")
+    ds.attrs.update(turbine=turbine.name, strategy=name, wind_signal=wind_signal, dt=dt)
+    return ds
