@@ -20,6 +20,7 @@ run: $(VENV)/.installed
 	$(VENV)/bin/fowtsim decay --out $(OUT)/decay
 	$(VENV)/bin/fowtsim run examples/platform_jonswap.yaml --out $(OUT)/jonswap
 	$(VENV)/bin/fowtsim run examples/fixed_table2/fixed_15mps_RA.yaml examples/fixed_table2/fixed_15mps_HH.yaml --out $(OUT)/fixed
+	$(VENV)/bin/fowtsim run examples/floating/table5_regular_12mps_modified.yaml examples/floating/table5_regular_12mps_conventional.yaml --out $(OUT)/floating
 
 test: $(VENV)/.installed
 	$(VENV)/bin/lint-imports
@@ -30,6 +31,7 @@ bench: $(VENV)/.installed
 	$(PY) benchmarks/bench_platform.py
 	$(PY) benchmarks/bench_wind.py
 	$(PY) benchmarks/bench_fixed.py
+	$(PY) benchmarks/bench_floating.py
 
 clean:
 	rm -rf $(VENV) $(OUT)

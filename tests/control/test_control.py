@@ -153,6 +153,28 @@ def test_rosco_in_the_loop_holds_rated_speed_at_12_mps(iea15, setup):
     assert float(end.GenPwr.mean()) == pytest.approx(15000.0, rel=0.02)
 
 
+def test_several_rosco_controllers_live_in_one_process(iea15):
+    """ROSCO refuses a second initialisation of a loaded library; each controller loads
+    its own copy, so a sweep can run ROSCO case after case (and side by side)."""
+    from fowtsim.control.rosco_bridge import RoscoController
+    from fowtsim.io.turbines import umaine_semi_dir
+
+    discon = umaine_semi_dir() / "IEA-15-240-RWT-UMaineSemi_DISCON.IN"
+    first = RoscoController(discon, 0.05)
+    second = RoscoController(discon, 0.05)
+    try:
+        for c in (first, second):
+            c.reset(0.0, 0.79, 0.1, 1.9e7)
+            pitch, torque = c.step(0.05, 0.79, 12.0)
+            assert 0.0 <= pitch < 0.5 and 1.0e7 < torque < 2.5e7
+    finally:
+        first.close()
+        second.close()
+    third = RoscoController(discon, 0.05)
+    third.reset(0.0, 0.79, 0.1, 1.9e7)
+    third.close()
+
+
 def test_missing_discon_is_a_clear_error(tmp_path):
     from fowtsim.control.rosco_bridge import RoscoController
 

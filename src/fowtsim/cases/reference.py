@@ -3,7 +3,7 @@ default, bounds and description), so the documentation cannot drift from the cod
 
 from __future__ import annotations
 
-from fowtsim.cases.schema import FixedTurbineCase, PlatformCase
+from fowtsim.cases.schema import FixedTurbineCase, FloatingTurbineCase, PlatformCase
 
 _BOUNDS = {"minimum": ">=", "exclusiveMinimum": ">", "maximum": "<=", "exclusiveMaximum": "<"}
 
@@ -38,14 +38,15 @@ def _rows(schema: dict, defs: dict, prefix: str = "") -> list[tuple[str, str, st
 
 
 def case_reference() -> str:
-    """Markdown tables of both case kinds."""
+    """Markdown tables of the case kinds."""
     parts = ["# Case file reference", "",
              "Generated from `fowtsim.cases.schema` by `fowtsim.cases.reference.case_reference()`;",
              "`tests/cases/test_reference.py` checks that this file is current. A *quantity* is a",
              "number in SI units (deg for angles) or a string with a unit: `\"1 h\"`, `\"8.5 m\"`,",
              "`\"2 MN\"`, `\"0.5 rad\"`. Unknown keys are errors.", ""]
     for title, model in (("Platform case (`kind: platform`, the default)", PlatformCase),
-                         ("Bottom-fixed turbine case (`kind: fixed-turbine`)", FixedTurbineCase)):
+                         ("Bottom-fixed turbine case (`kind: fixed-turbine`)", FixedTurbineCase),
+                         ("Floating turbine case (`kind: floating-turbine`)", FloatingTurbineCase)):
         schema = model.model_json_schema(by_alias=True)
         parts += [f"## {title}", "", "| key | type | default | meaning |", "| --- | --- | --- | --- |"]
         for key, typ, default, text in _rows(schema, schema.get("$defs", {})):

@@ -15,7 +15,10 @@ What the rigid model passes for the measurements ROSCO reads:
 
 The DISCON.IN is copied to a private folder with ``LoggingLevel`` 0 (no .dbg files in
 the working directory) and its rotor-performance file made absolute. ROSCO keeps its
-state in the library itself, so one process runs one ROSCO instance at a time.
+state in the library itself and refuses a second initialisation of a loaded library, so
+each controller loads its own copy of ``libdiscon.so`` from that folder (ROSCO's own
+tests do the same): several controllers can run one after another or side by side in
+one process.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from __future__ import annotations
 import ctypes
 import importlib.util
 import re
+import shutil
 import tempfile
 from pathlib import Path
 
@@ -87,7 +91,14 @@ class RoscoController:
         self.dt, self.gear, self.efficiency = float(dt), float(gearbox_ratio), float(generator_efficiency)
         self._folder = tempfile.TemporaryDirectory(prefix="fowtsim-rosco-")
         self.discon_in = _prepared_discon(source, Path(self._folder.name), logging_level)
-        lib = ctypes.CDLL(str(library or rosco_library()))
+        source_lib = Path(library or rosco_library())
+        # loading the original first brings in its bundled dependencies (found through its
+        # $ORIGIN rpath); the copy's NEEDED entries then resolve to them by soname
+        ctypes.CDLL(str(source_lib))
+        private_lib = Path(self._folder.name) / "libdiscon.so"
+        shutil.copy2(source_lib, private_lib)
+        lib = ctypes.CDLL(str(private_lib))
+        self._lib = lib
         self._fn = lib.DISCON
         self._fn.argtypes = [ctypes.POINTER(ctypes.c_float), ctypes.POINTER(ctypes.c_int32),
                              ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p]

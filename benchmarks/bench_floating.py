@@ -1,0 +1,70 @@
+"""Real-time factor of the coupled floating turbine at the paper's resolution (DESIGN.md
+section 5: a one-hour coupled case in well under a minute on one core): the IEA 15 MW on
+VolturnUS-S, Table 4 case 3 (DLC 1.6: IEC class B turbulence at 12 m/s, JONSWAP Hs 8.5 m,
+Tp 13.1 s), one hour at dt = Tp / 200 = 0.0655 s, 50 x 36 sectors, Morison drag on the
+members, quasi-static lines, the modified controller on RAwind. Prints a JSON line last
+with ``real_time_factor`` and ``loop_s`` (the compiled time loop), ``setup_s`` (schedule,
+wind field, waves and hydrodynamics packing) and ``peak_memory_gb``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import resource
+import time
+
+os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+
+from fowtsim.cases.control_study import control_schedule  # noqa: E402
+from fowtsim.control.strategies import PaperController, strategy  # noqa: E402
+from fowtsim.io.platforms import load_platform  # noqa: E402
+from fowtsim.io.turbines import load_turbine  # noqa: E402
+from fowtsim.sim.floating import FloatingTurbine  # noqa: E402
+from fowtsim.sim.platform import PlatformModel  # noqa: E402
+from fowtsim.waves.realisation import WaveRealisation  # noqa: E402
+from fowtsim.wind.turbulence import TurbulenceSpec, generate_turbulence  # noqa: E402
+
+
+def main() -> dict:
+    duration, tp = 3600.0, 13.1
+    dt = tp / 200
+    turbine = load_turbine("IEA-15-240-RWT")
+    platform = load_platform("VolturnUS-S")
+    t0 = time.perf_counter()
+    cs, schedule, disk = control_schedule(turbine)
+    field = generate_turbulence(TurbulenceSpec(mean_speed=12.0, duration=duration + dt, dt=dt,
+                                               turbulence_class="B", seed=1))
+    waves = WaveRealisation.irregular_jonswap(8.5, tp, gamma=2.75, duration=duration + dt, dt=dt, seed=1,
+                                              depth=platform.water_depth)
+    model = PlatformModel.build(platform, waves, dt=dt, duration=duration, wave_ramp=60.0)
+    setup_s = time.perf_counter() - t0
+    op = schedule.operating_point(12.0)
+
+    def simulate(model):
+        controller = PaperController(turbine, cs, strategy("modified"), dt)
+        sim = FloatingTurbine(turbine, model, disk, field, controller, "rotor_average", thrust_ramp=60.0)
+        q0 = sim.steady_pose(op.rotor_speed, op.pitch, op.generator_torque, iterations=0)
+        t1 = time.perf_counter()
+        ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q0)
+        return time.perf_counter() - t1, ds
+
+    simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt))  # compile or load the cache
+    loop_s, ds = simulate(model)
+    steps = model.n_steps
+    peak_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
+    result = {"benchmark": "floating", "real_time_factor": duration / loop_s, "loop_s": loop_s,
+              "us_per_step": 1e6 * loop_s / steps, "setup_s": setup_s, "peak_memory_gb": peak_gb,
+              "steps": steps, "sectors": disk.n_radial * disk.n_azimuth, "wave_components": int(waves.omega.size),
+              "drag_strips": int(model.strips.n_strips),
+              "pitch_std_deg": float(ds.PtfmPitch.sel(time=slice(300, None)).std())}
+    print(f"1 h coupled, dt {dt:.4f} s ({steps} steps), {disk.n_radial} x {disk.n_azimuth} disk, "
+          f"{result['wave_components']} wave components, {result['drag_strips']} strips: loop {loop_s:.1f} s "
+          f"({result['us_per_step']:.0f} us/step, {result['real_time_factor']:.0f}x real time), "
+          f"set-up {setup_s:.1f} s, peak memory {peak_gb:.2f} GB")
+    print(json.dumps(result))
+    return result
+
+
+if __name__ == "__main__":
+    main()

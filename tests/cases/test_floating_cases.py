@@ -1,0 +1,107 @@
+"""Floating-turbine case files: validation, a run through the CLI with its summary, an
+unstable run that keeps earlier results, and ROSCO and MoorDyn in the coupled loop.
+Kinds: behaviour (the paper's Table 5 ordering), regression of the interfaces."""
+
+from __future__ import annotations
+
+import csv
+
+import numpy as np
+import pytest
+import xarray as xr
+from click.testing import CliRunner
+
+from fowtsim.cases.schema import parse_case
+from fowtsim.cli import main
+from fowtsim.io.errors import InputFileError
+
+COARSE = "rotor: {n_radial: 20, n_azimuth: 12}\n"
+
+
+def _case(tmp_path, name, body):
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(f"kind: floating-turbine\nname: {name}\n{COARSE}{body}")
+    return str(path)
+
+
+def test_floating_cases_run_and_summarise(tmp_path):
+    """Regular waves at 12 m/s (Table 5): the modified strategy keeps the pitch response at
+    wave frequency and the rotor speed steadier than the conventional controller."""
+    body = ("mass: paper-table1\nduration: 500 s\ndt: 0.1 s\nwaves: {kind: regular, height: 5 m, period: 10 s, "
+            "ramp: 100 s}\nwind: {kind: steady, mean: 12 m/s}\nthrust_ramp: 100 s\n"
+            "output: {plots: false, statistics_after: 300 s}\n")
+    cases = [_case(tmp_path, s, body + f"control: {{strategy: {s}}}\n") for s in ("conventional", "modified")]
+    out = tmp_path / "out"
+    result = CliRunner().invoke(main, ["run", *cases, "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    ds = xr.open_dataset(out / "modified.nc")
+    for name in ("PtfmSurge", "PtfmPitch", "RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust", "Wind1VelX",
+                 "RAwind", "HubTVxi", "RelWindX", "FairTen1", "Wave1Elev"):
+        assert name in ds and ds[name].attrs["units"], name
+    assert ds.attrs["strategy"] == "modified"
+    with open(out / "floating_summary.csv") as fh:
+        rows = {r["strategy"]: r for r in csv.DictReader(fh)}
+    conv, mod = rows["conventional"], rows["modified"]
+    assert float(mod["PtfmPitch_std"]) < 0.6 < float(conv["PtfmPitch_std"])
+    assert float(mod["RotSpeed_std"]) < 0.5 * float(conv["RotSpeed_std"])
+    assert float(mod["overspeed_ratio"]) < float(conv["overspeed_ratio"])
+    assert (out / "floating_statistics.png").is_file()
+
+
+@pytest.mark.parametrize("data, message", [
+    ({"kind": "floating-turbine"}, "wind"),
+    ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12}, "thrust_ramp": -5}, "thrust_ramp"),
+    ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12}, "waves": {"kind": "regular", "height": -1,
+                                                                                   "period": 10}}, "waves.height"),
+    ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12}, "tower": 3}, "tower: unknown key"),
+])
+def test_bad_floating_cases_name_the_key(data, message):
+    with pytest.raises(InputFileError, match=message):
+        parse_case(data, "case.yaml")
+
+
+def test_an_unstable_floating_run_stops_and_keeps_earlier_results(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "adrift.nc").write_bytes(b"earlier result")
+    # no mooring: the rotor's thrust pushes the platform away until it runs off
+    path = _case(tmp_path, "adrift", "duration: 3000 s\ndt: 0.2 s\nwind: {kind: steady, mean: 11 m/s}\n"
+                                     "mooring: {model: none}\noutput: {plots: false}\n")
+    result = CliRunner().invoke(main, ["run", path, "--out", str(out)])
+    assert result.exit_code == 2
+    assert "unstable at t =" in result.output and "runaway platform state" in result.output
+    assert (out / "adrift.nc").read_bytes() == b"earlier result"
+    partial = xr.open_dataset(out / "adrift_failed.nc")
+    assert 0 < partial.time.values[-1] < 3000.0
+    assert abs(partial.PtfmSurge.values[-1]) > 1000.0
+
+
+def test_rosco_runs_the_floating_turbine(tmp_path):
+    from fowtsim.cases.floating_runs import run_floating_case
+
+    case = parse_case({"kind": "floating-turbine", "name": "rosco", "duration": 300.0, "dt": 0.05,
+                       "rotor": {"n_radial": 20, "n_azimuth": 12}, "wind": {"kind": "steady", "mean": 14.0},
+                       "control": {"strategy": "rosco", "wind_signal": "hub"}, "output": {"plots": False}})
+    ds = run_floating_case(case).dataset
+    late = ds.sel(time=slice(200, None))
+    assert float(late.RotSpeed.mean()) == pytest.approx(7.56, rel=0.01)
+    assert float(late.GenPwr.mean()) == pytest.approx(15000.0, rel=0.02)
+    assert float(late.PtfmPitch.std()) < 0.3  # ROSCO's floating feedback keeps it stable
+    assert float(late.BldPitch1.mean()) > 5.0
+
+
+def test_moordyn_lines_in_the_coupled_loop_agree_with_the_catenaries(tmp_path):
+    from fowtsim.cases.floating_runs import run_floating_case
+
+    runs = {}
+    for model in ("quasi-static", "moordyn"):
+        case = parse_case({"kind": "floating-turbine", "name": model, "duration": 60.0, "dt": 0.05,
+                           "rotor": {"n_radial": 20, "n_azimuth": 12}, "wind": {"kind": "steady", "mean": 10.0},
+                           "control": {"strategy": "modified"}, "mooring": {"model": model},
+                           "output": {"plots": False}})
+        runs[model] = run_floating_case(case).dataset
+    qs, md = runs["quasi-static"], runs["moordyn"]
+    # both start in the static equilibrium under the rotor loads and stay near it
+    assert float(md.PtfmSurge[-1]) == pytest.approx(float(qs.PtfmSurge[-1]), abs=0.3)
+    assert float(md.PtfmPitch[-1]) == pytest.approx(float(qs.PtfmPitch[-1]), abs=0.1)
+    np.testing.assert_allclose(md.FairTen1.values[-1], qs.FairTen1.values[-1], rtol=0.03)
