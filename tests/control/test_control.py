@@ -12,7 +12,7 @@ import pytest
 from fowtsim.aero.operating_points import OperatingSchedule
 from fowtsim.aero.rotor import RotorDisk
 from fowtsim.aero.steady import SteadyRotor
-from fowtsim.control.schedule import ControlError, ControlSchedule
+from fowtsim.control.schedule import CONSTANT_K_BETA, ControlError, ControlSchedule
 from fowtsim.control.strategies import PaperController, strategy
 from fowtsim.model.rotor import ModelError
 from fowtsim.model.turbine import OperatingLimits
@@ -37,6 +37,25 @@ def setup(iea15):
     schedule = OperatingSchedule(iea15, SteadyRotor(disk))
     points = schedule.table(np.arange(3.0, 25.01, 0.5))
     return disk, schedule, points, ControlSchedule.from_points(iea15, points, schedule.rated_wind_speed)
+
+
+def test_bounded_k_beta_reaches_eq29_just_above_rated(iea15):
+    """The default schedule (fine table near rated): k_beta rises from 0 at rated without a
+    jump, stays below the paper's constant k_beta, and cancels the aerodynamic damping
+    (Eq. 28) from 0.4 m/s above rated on, where turbulence keeps the operating point."""
+    from fowtsim.cases.control_study import control_schedule
+
+    cs, schedule, _ = control_schedule(iea15, 20, 12)
+    points = schedule.table(cs.wind_speed)
+    v, vr = cs.wind_speed, cs.rated_wind_speed
+    assert np.all(cs.k_beta <= CONSTANT_K_BETA + 1e-12) and np.all(cs.k_beta >= 0)
+    assert np.all(cs.k_beta[v <= vr] == 0.0)
+    # no jump: the rise from 0 to the bound spreads over at least a few 0.05 m/s steps
+    assert np.max(np.abs(np.diff(cs.k_beta))) < 0.5 * CONSTANT_K_BETA
+    for p, kb in zip(points, cs.k_beta):
+        if p.wind_speed >= vr + 0.4:
+            c_aero = p.dthrust_dv_closed_loop - kb * p.dthrust_dbeta
+            assert abs(c_aero) < 0.1 * abs(p.dthrust_dv_closed_loop), p.wind_speed
 
 
 def test_gains_place_the_designed_poles(iea15, setup):

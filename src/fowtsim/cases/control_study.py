@@ -17,12 +17,17 @@ from fowtsim.model.turbine import Turbine
 def control_schedule(turbine: Turbine, n_radial: int = 50, n_azimuth: int = 36,
                      pitch_tuning=(0.04, 1.0), torque_tuning=(0.08, 1.0),
                      wind_speeds: np.ndarray | None = None) -> tuple[ControlSchedule, OperatingSchedule, RotorDisk]:
-    """The controller schedule of ``turbine`` from its steady BEMT operating points."""
+    """The controller schedule of ``turbine`` from its steady BEMT operating points.
+
+    The default table is every 0.5 m/s from cut-in to cut-out, and every 0.05 m/s over the
+    2 m/s above rated, where the gains change fastest (k_beta's transition, Eq. 29)."""
     disk = RotorDisk.from_rotor(turbine.rotor, n_radial, n_azimuth)
     schedule = OperatingSchedule(turbine, SteadyRotor(disk))
     lim = turbine.limits
     if wind_speeds is None:
-        wind_speeds = np.arange(lim.cut_in_wind_speed, lim.cut_out_wind_speed + 1e-9, 0.5)
+        coarse = np.arange(lim.cut_in_wind_speed, lim.cut_out_wind_speed + 1e-9, 0.5)
+        near_rated = schedule.rated_wind_speed + np.arange(0.05, 2.0 + 1e-9, 0.05)
+        wind_speeds = np.unique(np.concatenate([coarse, near_rated[near_rated < lim.cut_out_wind_speed]]))
     points = schedule.table(wind_speeds)
     cs = ControlSchedule.from_points(turbine, points, schedule.rated_wind_speed,
                                      pitch_tuning=pitch_tuning, torque_tuning=torque_tuning)

@@ -10,11 +10,17 @@ Near rated, dtau/dbeta -> 0 makes the pitch gains blow up; as the paper does, th
 replaced there by a straight line fitted to the gains a little further above rated
 (by default: fitted over V_rated + 2..6 m/s, used below V_rated + 2 m/s).
 k_beta is 0 below rated and Eq. (29) above. Eq. (29) is singular just above rated (at
-fine pitch dtau/dbeta -> 0, so the schedule's dbeta/dV and with it dF/dV blow up); over
-V_rated .. V_rated + 1.5 m/s the gain follows a 10th-order polynomial fitted to 0 below
-rated and to Eq. (29) blended in with a smoothstep weight above, so it has no jump
-(Fig. 12; the paper names the polynomial order, not its construction). k_tau follows
-Eq. (31) with this k_beta.
+fine pitch dtau/dbeta -> 0, so the schedule's dbeta/dV and with it dF/dV blow up), so it
+is bounded by ``k_beta_max`` (default: the paper's constant k_beta, 3.54 deg/(m/s), which
+Eq. 29 reaches about 0.35 m/s above rated for the IEA 15 MW); over V_rated .. V_rated +
+1 m/s the gain follows a 10th-order polynomial fitted to 0 below rated and to the bounded
+Eq. (29) above (over V_rated - 1 .. V_rated + 1.5 m/s), so it has no jump (Fig. 12; the
+paper names the polynomial order, not its construction). The gain thus reaches Eq. (29)
+within a few tenths of a m/s above rated and C_aero (Eq. 28) stays near zero from there
+on: a turbulent wind keeps the operating point in this band much of the time. k_tau
+follows Eq. (31) with this k_beta. The polynomial needs the operating points a few
+hundredths of a m/s apart near rated (``control_schedule`` adds them); with a coarser
+table the bounded Eq. (29) is used as it is.
 """
 
 from __future__ import annotations
@@ -65,9 +71,12 @@ class ControlSchedule:
     def from_points(turbine: Turbine, points: list, rated_wind_speed: float, *,
                     pitch_tuning=DEFAULT_PITCH_TUNING, torque_tuning=DEFAULT_TORQUE_TUNING,
                     near_rated_fit: tuple[float, float] = (2.0, 6.0),
-                    transition: tuple[float, float] = (1.0, 1.5)) -> ControlSchedule:
-        """``transition`` = (fit support below rated beyond 1 m/s, width of the blended
-        band above rated) [m/s]."""
+                    transition: tuple[float, float] = (1.0, 1.0),
+                    k_beta_max: float = CONSTANT_K_BETA) -> ControlSchedule:
+        """``transition`` = (fit support below rated, width of the polynomial band above
+        rated) [m/s]; ``k_beta_max`` [rad/(m/s)] bounds Eq. (29) near its singularity."""
+        if not k_beta_max > 0:
+            raise ControlError(f"k_beta_max must be positive, got {k_beta_max}")
         for name, (w, z) in (("pitch", pitch_tuning), ("torque", torque_tuning)):
             if not w > 0:
                 raise ControlError(f"{name} omega_des must be positive, got {w}")
@@ -101,22 +110,15 @@ class ControlSchedule:
         dtau_cl = np.array([p.dtau_dv_closed_loop for p in points])
         dtau_db = np.array([p.dtau_dbeta for p in points])
         k_beta_eq29 = np.where(above, dthr_cl / dthr_db, 0.0)
-        k_beta = k_beta_eq29.copy()
-        width = transition[1]
-        x = np.clip((v - rated_wind_speed) / width, 0.0, 1.0)
-        # 0 up to rated, Eq. (29) from rated + width, a smooth blend between (its weight
-        # vanishes at rated, where Eq. 29 is singular); a 10th-order polynomial through
-        # that curve is the transition used over the band
-        target = np.where(above, x * x * (3.0 - 2.0 * x) * k_beta_eq29, 0.0)
-        support = (v >= rated_wind_speed - transition[0] - 1.0) & (v <= rated_wind_speed + width + 3.0)
+        target = np.where(above, np.clip(k_beta_eq29, 0.0, k_beta_max), 0.0)
+        k_beta = target.copy()
+        below, width = transition
+        x = (v - rated_wind_speed) / width
+        support = (v >= rated_wind_speed - below) & (v <= rated_wind_speed + 1.5 * width)
         band = above & (v < rated_wind_speed + width)
-        if band.any():
-            if support.sum() > 10:
-                xs = (v - rated_wind_speed) / width
-                poly = np.polyfit(xs[support], target[support], 10)
-                k_beta[band] = np.maximum(np.polyval(poly, xs[band]), 0.0)
-            else:
-                k_beta[band] = target[band]
+        if band.any() and support.sum() > 20:
+            poly = np.polyfit(x[support], target[support], 10)
+            k_beta[band] = np.clip(np.polyval(poly, x[band]), 0.0, k_beta_max)
         k_tau = -dtau_cl + k_beta * dtau_db
         return ControlSchedule(
             wind_speed=v, rotor_speed=np.array([p.rotor_speed for p in points]),
