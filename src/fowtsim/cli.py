@@ -224,6 +224,40 @@ def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
             click.echo(f"wrote {f}")
 
 
+@main.command()
+@click.argument("sweep_file", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
+              default=Path("results/sweep"), show_default=True, help="Output folder (resumed if it has results).")
+@click.option("--workers", default=2, show_default=True, type=click.IntRange(1, 256),
+              help="Dask worker processes on this machine (one thread each).")
+@click.option("--serial", is_flag=True, help="Run the cases one after another in this process.")
+@click.option("--scheduler", default=None, help="Address of a running Dask scheduler to use instead.")
+@click.option("--dry-run", is_flag=True, help="List the cases and whether they are done; run nothing.")
+def sweep(sweep_file: Path, out_dir: Path, workers: int, serial: bool, scheduler: str | None, dry_run: bool) -> None:
+    """Run a sweep file (a base case, linked rows and a matrix of overrides: DLC tables,
+    parameter studies) on Dask or serially. Each case writes its own files; cases already
+    done in the output folder are skipped, so a stopped sweep resumes. Writes
+    sweep_summary.csv (one row per case)."""
+    from fowtsim.cases.sweep import _done, load_sweep, run_sweep
+
+    try:
+        spec, cases = load_sweep(sweep_file)
+    except _USER_ERRORS as exc:
+        _fail(exc)
+    if dry_run:
+        for c in cases:
+            state = "done" if _done(out_dir, c.name) else "to run"
+            click.echo(f"{c.name:<50} {state:>7}  {c.values}")
+        click.echo(f"{len(cases)} cases")
+        return
+    with _progress(spec.name) as progress:
+        result = run_sweep(cases, out_dir, workers=workers, serial=serial, scheduler=scheduler, progress=progress)
+    click.echo(f"{len(result.ran)} ran, {len(result.skipped)} already done, {len(result.failed)} failed")
+    for name, message in result.failed.items():
+        click.echo(f"  {name}: {message}")
+    click.echo(f"wrote {result.summary}")
+
+
 def _print_statistics(name: str, result) -> None:
     s = result.statistics
     click.echo(f"== {name}")

@@ -1,0 +1,256 @@
+"""Sweeps of cases (design-load-case tables, parameter studies) run serially or on Dask.
+
+A sweep file::
+
+    kind: sweep
+    name: dlc16
+    base: dlc16_12mps_modified.yaml        # a case file (relative to this file) or a mapping
+    rows:                                  # linked values: one set per row (Table 4)
+      - {wind.mean: 8, waves.hs: 8.0, waves.tp: 12.7}
+      - {wind.mean: 10, waves.hs: 8.1, waves.tp: 12.8}
+    matrix:                                # every combination, with every row
+      control.strategy: [baseline, const_kbeta, modified]
+
+Keys are dotted paths into the case (``wind.mean``, ``control.parameters.pitch_omega``).
+Every expanded case is validated before anything runs. Each case writes its own files
+atomically (``<name>.nc``, ``<name>_statistics.csv``, or ``<name>_failed.json`` with the
+reason); a case whose files exist is skipped, so an interrupted sweep resumes where it
+stopped and loses nothing. ``sweep_summary.csv`` (one row per case: the varied values and
+mean/std/max of every channel) is rewritten after every finished case.
+"""
+
+from __future__ import annotations
+
+import copy
+import csv
+import itertools
+import json
+import logging
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import yaml
+from pydantic import Field, ValidationError
+
+from fowtsim.cases.schema import _format_error, _Strict, parse_case
+from fowtsim.io.errors import InputFileError
+from fowtsim.io.tables import atomic_path, write_csv
+
+
+class Sweep(_Strict):
+    kind: str = Field("sweep", pattern="^sweep$", description="file kind")
+    name: str = Field(description="sweep name, the prefix of every case name")
+    base: str | dict[str, Any] = Field(description="the case every run starts from: a case file or a mapping")
+    rows: list[dict[str, Any]] = Field(default_factory=list, description="linked overrides, one case set per row")
+    matrix: dict[str, list[Any]] = Field(default_factory=dict,
+                                         description="overrides whose every combination runs with every row")
+
+
+@dataclass
+class SweepCase:
+    name: str
+    values: dict[str, Any]
+    case: Any  # a validated case model
+    source: Path | None = None  # the file its relative paths are relative to
+
+
+@dataclass
+class SweepResult:
+    cases: list[SweepCase]
+    ran: list[str] = field(default_factory=list)
+    skipped: list[str] = field(default_factory=list)
+    failed: dict[str, str] = field(default_factory=dict)
+    summary: Path | None = None
+
+
+def load_sweep(path: str | Path) -> tuple[Sweep, list[SweepCase]]:
+    """Read a sweep file and expand and validate its cases."""
+    p = Path(path)
+    if not p.is_file():
+        raise InputFileError(p, "sweep file not found")
+    try:
+        data = yaml.safe_load(p.read_text()) or {}
+    except yaml.YAMLError as exc:
+        raise InputFileError(p, f"not valid YAML: {exc}") from None
+    try:
+        sweep = Sweep.model_validate(data)
+    except ValidationError as exc:
+        raise InputFileError(p, _format_error(exc)) from None
+    return sweep, expand_sweep(sweep, p)
+
+
+def _set(mapping: dict, dotted: str, value: Any, source) -> None:
+    keys = dotted.split(".")
+    node = mapping
+    for k in keys[:-1]:
+        nxt = node.setdefault(k, {})
+        if not isinstance(nxt, dict):
+            raise InputFileError(source, f"{dotted}: {k} is not a mapping in the base case")
+        node = nxt
+    node[keys[-1]] = value
+
+
+def _label(key: str, value: Any) -> str:
+    leaf = key.split(".")[-1]
+    if isinstance(value, str):
+        return value
+    if isinstance(value, bool):
+        return f"{leaf}-{'on' if value else 'off'}"
+    if isinstance(value, (int, float)):
+        return f"{leaf}{value:g}"
+    if isinstance(value, dict):
+        return "-".join(_label(k, v) for k, v in value.items())
+    if isinstance(value, (list, tuple)):
+        return f"{leaf}-" + "-".join(str(v) for v in value)
+    return f"{leaf}-{value}"
+
+
+def expand_sweep(sweep: Sweep, source: Path | None = None) -> list[SweepCase]:
+    """The cases of a sweep: every row combined with every point of the matrix."""
+    if isinstance(sweep.base, str):
+        base_path = Path(sweep.base)
+        if not base_path.is_absolute() and source is not None:
+            base_path = Path(source).parent / base_path
+        if not base_path.is_file():
+            raise InputFileError(source, f"base: case file {base_path} not found", "base")
+        base = yaml.safe_load(base_path.read_text()) or {}
+        base_source = base_path
+    else:
+        base, base_source = dict(sweep.base), source
+    keys = list(sweep.matrix)
+    combos = list(itertools.product(*(sweep.matrix[k] for k in keys))) or [()]
+    rows = sweep.rows or [{}]
+    cases, names = [], set()
+    for row in rows:
+        for combo in combos:
+            values = {**row, **dict(zip(keys, combo))}
+            data = copy.deepcopy(base)
+            for k, v in values.items():
+                _set(data, k, v, source)
+            name = "_".join([sweep.name] + [_label(k, v) for k, v in values.items()])
+            if name in names:
+                name = f"{name}_{len(cases):03d}"
+            names.add(name)
+            data["name"] = name
+            try:
+                case = parse_case(data, base_source)
+            except InputFileError as exc:
+                raise InputFileError(source, f"case {name} ({values}): {exc}") from None
+            cases.append(SweepCase(name, values, case, base_source))
+    return cases
+
+
+def _text(path: Path | None) -> str | None:
+    return str(Path(path).resolve()) if path is not None else None
+
+
+def _done(out: Path, name: str) -> bool:
+    return ((out / f"{name}.nc").is_file() and (out / f"{name}_statistics.csv").is_file()) or \
+        (out / f"{name}_failed.json").is_file()
+
+
+def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
+    """Run one validated case (as JSON) into ``out_dir``; a worker's task. Returns
+    {"case", "status", "message"}; a failure is written to ``<name>_failed.json``."""
+    from fowtsim.cases.schema import FixedTurbineCase, FloatingTurbineCase
+
+    os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+    case = parse_case(json.loads(case_json), source)
+    out = Path(out_dir)
+    src = Path(source) if source else None
+    try:
+        if isinstance(case, FloatingTurbineCase):
+            from fowtsim.cases.floating_runs import run_floating_case as run
+        elif isinstance(case, FixedTurbineCase):
+            from fowtsim.cases.fixed_runs import run_fixed_case as run
+        else:
+            from fowtsim.cases.platform_runs import run_platform_case as run
+        run(case, out, source=src)
+        return {"case": case.name, "status": "ok", "message": ""}
+    except Exception as exc:  # noqa: BLE001 - a sweep records every failure and goes on
+        record = {"case": case.name, "status": "failed", "message": f"{type(exc).__name__}: {exc}"}
+        with atomic_path(out / f"{case.name}_failed.json") as tmp:
+            Path(tmp).write_text(json.dumps(record, indent=1))
+        return record
+
+
+def write_summary(cases: list[SweepCase], out: Path) -> Path:
+    """``sweep_summary.csv`` from the per-case files that exist (the varied values, the
+    status, and mean/std/max of every channel)."""
+    rows: list[dict[str, Any]] = []
+    for c in cases:
+        row: dict[str, Any] = {"case": c.name, **{k: v for k, v in c.values.items()}}
+        failed = out / f"{c.name}_failed.json"
+        stats = out / f"{c.name}_statistics.csv"
+        if failed.is_file():
+            row["status"] = "failed: " + json.loads(failed.read_text()).get("message", "")
+        elif stats.is_file():
+            row["status"] = "ok"
+            with open(stats) as fh:
+                for r in csv.DictReader(fh):
+                    for stat in ("mean", "std", "max"):
+                        row[f"{r['channel']}_{stat}"] = float(r[stat])
+        else:
+            row["status"] = "not run"
+        rows.append(row)
+    columns: list[str] = []
+    for r in rows:
+        columns += [k for k in r if k not in columns]
+    table = {k: [r.get(k, "") for r in rows] for k in columns}
+    return write_csv(table, out / "sweep_summary.csv")
+
+
+def run_sweep(cases: list[SweepCase], out_dir: str | Path, *, workers: int = 2, serial: bool = False,
+              scheduler: str | None = None, progress: Callable[[int, int], None] | None = None) -> SweepResult:
+    """Run the cases not yet done: serially, on a local Dask cluster of ``workers``
+    single-threaded processes, or on the Dask scheduler at ``scheduler``."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    result = SweepResult(cases)
+    todo = []
+    for c in cases:
+        if _done(out, c.name):
+            result.skipped.append(c.name)
+        else:
+            todo.append(c)
+    total, finished = len(todo), 0
+
+    def record(rec: dict) -> None:
+        nonlocal finished
+        finished += 1
+        if rec["status"] == "ok":
+            result.ran.append(rec["case"])
+        else:
+            result.failed[rec["case"]] = rec["message"]
+        write_summary(cases, out)
+        if progress is not None:
+            progress(finished, total)
+
+    if todo and (serial or (workers <= 1 and scheduler is None)):
+        for c in todo:
+            record(run_case_file(c.case.model_dump_json(by_alias=True), str(out), _text(c.source)))
+    elif todo:
+        from dask.distributed import Client, LocalCluster, as_completed
+
+        os.environ.setdefault("NUMBA_NUM_THREADS", "1")  # inherited by the worker processes
+        if not logging.getLogger().isEnabledFor(logging.INFO):
+            logging.getLogger("distributed").setLevel(logging.WARNING)
+        if scheduler is not None:
+            cluster, client = None, Client(scheduler)
+        else:
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                   dashboard_address=None)
+            client = Client(cluster)
+        try:
+            futures = client.map(run_case_file, [c.case.model_dump_json(by_alias=True) for c in todo],
+                                 [str(out.resolve())] * total, [_text(c.source) for c in todo], pure=False)
+            for fut in as_completed(futures):
+                record(fut.result())
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    result.summary = write_summary(cases, out)
+    return result

@@ -1,0 +1,89 @@
+"""Sweeps: expansion of rows and matrix, validation before running, Dask and serial runs
+with per-case files, resume, and failures recorded without stopping the sweep.
+Kind: behaviour of the runner (the physics is checked elsewhere)."""
+
+from __future__ import annotations
+
+import csv
+
+import pytest
+from click.testing import CliRunner
+
+from fowtsim.cases.sweep import load_sweep, run_sweep
+from fowtsim.cli import main
+from fowtsim.io.errors import InputFileError
+
+SWEEP = """kind: sweep
+name: tiny
+base:
+  kind: floating-turbine
+  duration: 20 s
+  dt: 0.2 s
+  rotor: {n_radial: 10, n_azimuth: 8}
+  wind: {kind: steady, mean: 12}
+  output: {plots: false}
+rows:
+  - {wind.mean: 9}
+  - {wind.mean: 14, waves.kind: regular, waves.height: 2.0, waves.period: 9.0}
+matrix:
+  control.strategy: [baseline, modified]
+"""
+
+
+def test_rows_and_matrix_expand_into_validated_cases(tmp_path):
+    path = tmp_path / "tiny.yaml"
+    path.write_text(SWEEP)
+    _, cases = load_sweep(path)
+    assert [c.name for c in cases] == ["tiny_mean9_baseline", "tiny_mean9_modified", "tiny_mean14_regular_height2"
+                                       "_period9_baseline", "tiny_mean14_regular_height2_period9_modified"]
+    assert cases[2].case.waves.height == 2.0 and cases[2].case.wind.mean == 14.0
+    assert cases[1].case.control.strategy == "modified" and cases[1].case.name == "tiny_mean9_modified"
+
+
+def test_a_bad_value_names_the_case_before_anything_runs(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text(SWEEP.replace("[baseline, modified]", "[baseline, pid]"))
+    with pytest.raises(InputFileError, match="tiny_mean9_pid.*control.strategy"):
+        load_sweep(path)
+    path.write_text(SWEEP.replace("kind: sweep\n", "kind: sweep\nfoo: 1\n"))
+    with pytest.raises(InputFileError, match="foo: unknown key"):
+        load_sweep(path)
+
+
+def test_dask_sweep_writes_each_case_resumes_and_records_failures(tmp_path):
+    path = tmp_path / "tiny.yaml"
+    # the third row has no mooring and a long run: the thrust pushes the platform away
+    path.write_text(SWEEP.replace("  - {wind.mean: 9}\n", "  - {wind.mean: 9}\n  - {mooring.model: none, duration: 4000}\n")
+                    .replace("[baseline, modified]", "[modified]"))
+    _, cases = load_sweep(path)
+    out = tmp_path / "out"
+    result = run_sweep(cases, out, workers=2)
+    assert sorted(result.ran) == ["tiny_mean14_regular_height2_period9_modified", "tiny_mean9_modified"]
+    assert list(result.failed) == ["tiny_none_duration4000_modified"]
+    assert "unstable at t =" in result.failed["tiny_none_duration4000_modified"]
+    for name in result.ran:
+        assert (out / f"{name}.nc").is_file() and (out / f"{name}_statistics.csv").is_file()
+    with open(out / "sweep_summary.csv") as fh:
+        rows = {r["case"]: r for r in csv.DictReader(fh)}
+    assert rows["tiny_mean9_modified"]["status"] == "ok"
+    assert rows["tiny_none_duration4000_modified"]["status"].startswith("failed")
+    assert float(rows["tiny_mean9_modified"]["RotSpeed_mean"]) < float(rows[
+        "tiny_mean14_regular_height2_period9_modified"]["RotSpeed_mean"])
+    stamp = (out / "tiny_mean9_modified.nc").stat().st_mtime_ns
+    again = run_sweep(cases, out, serial=True)
+    assert again.ran == [] and len(again.skipped) == 3
+    assert (out / "tiny_mean9_modified.nc").stat().st_mtime_ns == stamp
+
+
+def test_sweep_command_dry_run_and_serial_run(tmp_path):
+    path = tmp_path / "tiny.yaml"
+    path.write_text(SWEEP.replace("  - {wind.mean: 14, waves.kind: regular, waves.height: 2.0, waves.period: 9.0}\n", "")
+                    .replace("[baseline, modified]", "[baseline]"))
+    out = tmp_path / "o"
+    dry = CliRunner().invoke(main, ["sweep", str(path), "--out", str(out), "--dry-run"])
+    assert dry.exit_code == 0 and "tiny_mean9_baseline" in dry.output and "to run" in dry.output
+    run = CliRunner().invoke(main, ["sweep", str(path), "--out", str(out), "--serial"])
+    assert run.exit_code == 0, run.output
+    assert "1 ran, 0 already done, 0 failed" in run.output
+    dry = CliRunner().invoke(main, ["sweep", str(path), "--out", str(out), "--dry-run"])
+    assert "done" in dry.output
