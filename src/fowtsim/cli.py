@@ -258,6 +258,65 @@ def sweep(sweep_file: Path, out_dir: Path, workers: int, serial: bool, scheduler
     click.echo(f"wrote {result.summary}")
 
 
+def _numbers(text: str, option: str) -> list[float]:
+    """``8,10,12`` or ``8:20:2`` (start:stop:step, stop included)."""
+    try:
+        if ":" in text:
+            start, stop, step = (float(x) for x in text.split(":"))
+            if step <= 0:
+                raise ValueError
+            return [float(x) for x in np.arange(start, stop + 0.5 * step, step)]
+        return [float(x) for x in text.split(",") if x.strip()]
+    except ValueError:
+        raise click.BadParameter(f"{text!r}: give a list 8,10,12 or a range 8:20:2", param_hint=option) from None
+
+
+@main.command()
+@click.option("--strategies", default="baseline,const_kbeta,modified", show_default=True,
+              help="Comma-separated control strategies.")
+@click.option("--winds", default="8:20:1", show_default=True, help="Mean wind speeds [m/s]: 8,10,12 or 8:20:1.")
+@click.option("--parameter", default=None, help="A strategy parameter to map as well (e.g. pitch_omega).")
+@click.option("--values", "values_text", default=None, help="Its values: 0.1,0.2,0.3 or 0.05:0.4:0.05.")
+@click.option("--offset", default=2.0, show_default=True, type=float, help="Initial pitch offset [deg].")
+@click.option("--duration", default=400.0, show_default=True, type=float, help="Decay duration [s].")
+@click.option("--dt", default=0.1, show_default=True, type=float, help="Time step [s].")
+@click.option("--mass", "mass_preset", type=click.Choice(["deck", "paper-table1"]), default="paper-table1",
+              show_default=True, help="System mass preset.")
+@click.option("--rotor", nargs=2, type=click.IntRange(1, 500), default=(50, 36), show_default=True,
+              help="N_r N_theta of the disk.")
+@click.option("--workers", default=2, show_default=True, type=click.IntRange(1, 256), help="Dask workers.")
+@click.option("--serial", is_flag=True, help="Run in this process.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
+              default=Path("results/stability"), show_default=True, help="Output folder (resumed).")
+def stability(strategies, winds, parameter, values_text, offset, duration, dt, mass_preset, rotor, workers, serial,
+              out_dir) -> None:
+    """Stability map: the damping ratio of the platform-pitch mode from coupled free
+    decays in steady wind, over wind speed and strategy (and one controller parameter);
+    negative means the oscillation grows (the negative damping of Section 4.2.1).
+    Writes stability_map.csv and stability_map.png."""
+    from fowtsim.cases.stability import stability_cases, stability_map
+
+    if (parameter is None) != (values_text is None):
+        raise click.BadParameter("give --parameter and --values together", param_hint="--parameter")
+    try:
+        cases = stability_cases([x.strip() for x in strategies.split(",") if x.strip()], _numbers(winds, "--winds"),
+                                parameter=parameter,
+                                values=_numbers(values_text, "--values") if values_text else (), offset_deg=offset,
+                                duration=duration, dt=dt, mass=mass_preset, rotor=tuple(rotor))
+    except _USER_ERRORS as exc:
+        _fail(exc)
+    with _progress("stability map") as progress:
+        result = stability_map(cases, out_dir, workers=workers, serial=serial, parameter=parameter,
+                               progress=progress)
+    t = result["table"]
+    click.echo(f"{'strategy':<14} {'wind':>5} {'value':>8} {'period':>7} {'zeta':>8}")
+    for k in range(len(t["strategy"])):
+        click.echo(f"{t['strategy'][k]:<14} {t['wind_speed'][k]:5.1f} {t['value'][k]:8.3g} "
+                   f"{t['period_s'][k]:7.2f} {t['damping_ratio'][k]:8.4f}")
+    for f in result["files"]:
+        click.echo(f"wrote {f}")
+
+
 def _print_statistics(name: str, result) -> None:
     s = result.statistics
     click.echo(f"== {name}")
