@@ -92,8 +92,13 @@ def test_examples_validate():
     examples = sorted((Path(__file__).parents[2] / "examples").rglob("*.yaml"))
     assert len([p for p in examples if "fixed_table2" in str(p)]) == 12  # Table 2: 6 speeds x HH/RA
     assert len(examples) >= 16
+    from fowtsim.cases.sweep import load_sweep
+
     for path in examples:
-        load_case(path)
+        if "sweeps" in path.parts:
+            assert load_sweep(path)[1]  # every expanded case validates
+        else:
+            load_case(path)
 
 
 def test_an_unstable_run_stops_with_the_time_and_keeps_earlier_results(tmp_path):

@@ -53,8 +53,8 @@ def test_a_bad_value_names_the_case_before_anything_runs(tmp_path):
 def test_dask_sweep_writes_each_case_resumes_and_records_failures(tmp_path):
     path = tmp_path / "tiny.yaml"
     # the third row has no mooring and a long run: the thrust pushes the platform away
-    path.write_text(SWEEP.replace("  - {wind.mean: 9}\n", "  - {wind.mean: 9}\n  - {mooring.model: none, duration: 4000}\n")
-                    .replace("[baseline, modified]", "[modified]"))
+    adrift = "  - {wind.mean: 9}\n  - {mooring.model: none, duration: 4000}\n"
+    path.write_text(SWEEP.replace("  - {wind.mean: 9}\n", adrift).replace("[baseline, modified]", "[modified]"))
     _, cases = load_sweep(path)
     out = tmp_path / "out"
     result = run_sweep(cases, out, workers=2)
@@ -77,8 +77,8 @@ def test_dask_sweep_writes_each_case_resumes_and_records_failures(tmp_path):
 
 def test_sweep_command_dry_run_and_serial_run(tmp_path):
     path = tmp_path / "tiny.yaml"
-    path.write_text(SWEEP.replace("  - {wind.mean: 14, waves.kind: regular, waves.height: 2.0, waves.period: 9.0}\n", "")
-                    .replace("[baseline, modified]", "[baseline]"))
+    row = "  - {wind.mean: 14, waves.kind: regular, waves.height: 2.0, waves.period: 9.0}\n"
+    path.write_text(SWEEP.replace(row, "").replace("[baseline, modified]", "[baseline]"))
     out = tmp_path / "o"
     dry = CliRunner().invoke(main, ["sweep", str(path), "--out", str(out), "--dry-run"])
     assert dry.exit_code == 0 and "tiny_mean9_baseline" in dry.output and "to run" in dry.output

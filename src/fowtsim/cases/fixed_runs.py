@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from fowtsim.cases.platform_runs import write_netcdf
+from fowtsim.cases.platform_runs import write_run_files
 from fowtsim.cases.schema import FixedTurbineCase
 from fowtsim.cases.turbine_setup import build_controller, build_wind, initial_operating_point, turbine_schedule
 from fowtsim.io.errors import InputFileError
@@ -52,14 +52,13 @@ def run_fixed_case(case: FixedTurbineCase, out_dir: str | Path | None = None,
     stats = channel_statistics(ds, case.output.statistics_after)
     files: list[Path] = []
     if out_dir is not None:
-        out = Path(out_dir)
-        out.mkdir(parents=True, exist_ok=True)
-        files.append(write_netcdf(ds, out / f"{case.name}.nc"))
-        files.append(write_csv(stats, out / f"{case.name}_statistics.csv"))
+        plot = None
         if case.output.plots:
             from fowtsim.plots.fixed import plot_fixed_series
 
-            files.append(plot_fixed_series(ds, out / f"{case.name}.png", case.name))
+            def plot(path):
+                return plot_fixed_series(ds, path, case.name)
+        files = write_run_files(ds, stats, Path(out_dir), case.name, plot)
     return FixedRun(case, ds, stats, files)
 
 

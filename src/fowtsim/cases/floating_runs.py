@@ -13,7 +13,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from fowtsim.cases.platform_runs import build_platform, build_waves, write_netcdf, _external_series
+from fowtsim.cases.platform_runs import (_external_series, build_platform, build_waves, write_netcdf,
+                                         write_run_files)
 from fowtsim.cases.schema import FloatingTurbineCase
 from fowtsim.cases.turbine_setup import build_controller, build_wind, initial_operating_point, turbine_schedule
 from fowtsim.io.errors import InputFileError
@@ -85,14 +86,13 @@ def run_floating_case(case: FloatingTurbineCase, out_dir: str | Path | None = No
     stats = channel_statistics(ds, case.output.statistics_after)
     files: list[Path] = []
     if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
-        files.append(write_netcdf(ds, out / f"{case.name}.nc"))
-        files.append(write_csv(stats, out / f"{case.name}_statistics.csv"))
+        plot = None
         if case.output.plots:
             from fowtsim.plots.floating import plot_floating_series
 
-            files.append(plot_floating_series(ds, out / f"{case.name}.png",
-                                              f"{case.name}: {model.waves.description}"))
+            def plot(path):
+                return plot_floating_series(ds, path, f"{case.name}: {model.waves.description}")
+        files = write_run_files(ds, stats, out, case.name, plot)
     return FloatingRun(case, ds, stats, files)
 
 

@@ -37,6 +37,16 @@ def write_netcdf(ds: xr.Dataset, path: Path) -> Path:
     return path
 
 
+def write_run_files(ds: xr.Dataset, stats: dict, out: Path, name: str, plot=None) -> list[Path]:
+    """``<name>.nc``, ``<name>_statistics.csv`` and, when ``plot(path)`` is given,
+    ``<name>.png`` in ``out``, each written atomically."""
+    out.mkdir(parents=True, exist_ok=True)
+    files = [write_netcdf(ds, out / f"{name}.nc"), write_csv(stats, out / f"{name}_statistics.csv")]
+    if plot is not None:
+        files.append(plot(out / f"{name}.png"))
+    return files
+
+
 def build_platform(case: PlatformCase, source: Path | None = None) -> tuple[Platform, object]:
     """The platform of a case, with its mass preset and water depth; checks the depth."""
     platform = load_platform(case.platform, case.members_from)
@@ -118,14 +128,13 @@ def run_platform_case(case: PlatformCase, out_dir: str | Path | None = None,
     stats = channel_statistics(ds, case.output.statistics_after)
     files: list[Path] = []
     if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
-        files.append(write_netcdf(ds, out / f"{case.name}.nc"))
-        files.append(write_csv(stats, out / f"{case.name}_statistics.csv"))
+        plot = None
         if case.output.plots:
             from fowtsim.plots.platform import plot_platform_series
 
-            files.append(plot_platform_series(ds, out / f"{case.name}.png",
-                                              f"{case.name}: {waves.description}"))
+            def plot(path):
+                return plot_platform_series(ds, path, f"{case.name}: {waves.description}")
+        files = write_run_files(ds, stats, out, case.name, plot)
     return PlatformRun(ds, stats, files)
 
 

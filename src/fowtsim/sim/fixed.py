@@ -24,23 +24,8 @@ from fowtsim.aero.steady import shaft_to_inertial
 from fowtsim.control import controller as ck
 from fowtsim.control.strategies import PaperController
 from fowtsim.model.turbine import Turbine
-from fowtsim.sim.rotor import body_sector_points, disk_area_weights, rotor_aero_step
+from fowtsim.sim.rotor import ROTOR_CHANNELS, body_sector_points, check_wind_signal, disk_area_weights, rotor_aero_step
 from fowtsim.wind.field import WindField, sample_work
-
-WIND_SIGNALS = ("hub", "rotor_average")
-
-FIXED_CHANNELS = (  # name, units, long name, scale from SI
-    ("RotSpeed", "rpm", "rotor speed", 30.0 / np.pi),
-    ("BldPitch1", "deg", "blade pitch", 180.0 / np.pi),
-    ("GenTq", "kN m", "generator torque", 1e-3),
-    ("GenPwr", "kW", "generator power", 1e-3),
-    ("RotThrust", "kN", "rotor thrust", 1e-3),
-    ("RotTorq", "kN m", "aerodynamic rotor torque", 1e-3),
-    ("Wind1VelX", "m/s", "hub-height wind (HHwind)", 1.0),
-    ("RAwind", "m/s", "rotor-disk-averaged wind (Eq. 33)", 1.0),
-    ("WindOp", "m/s", "filtered operating-point wind of the controller", 1.0),
-)
-
 
 @njit
 def fixed_loop(n_steps, dt, omega0, inertia, gear, efficiency, hub_signal_weight, aero, work_arrays,
@@ -99,8 +84,7 @@ class FixedTurbine:
     wind_signal: str = "rotor_average"
 
     def __post_init__(self) -> None:
-        if self.wind_signal not in WIND_SIGNALS:
-            raise ValueError(f"wind signal must be one of {WIND_SIGNALS}, got {self.wind_signal!r}")
+        check_wind_signal(self.wind_signal)
         rotor = self.turbine.rotor
         self.wind.check_covers(0.0, rotor.hub_height, rotor.tip_radius)
         rot = shaft_to_inertial(rotor.shaft_tilt)
@@ -149,7 +133,7 @@ class FixedTurbine:
             raise RuntimeError(f"rotor run away or non-finite loads at t = {done * self.dt:.2f} s "
                                f"(rotor speed {out[done, 0]:.4f} rad/s)")
         data = {name: (("time",), out[:, k] * scale, {"units": units, "long_name": long})
-                for k, (name, units, long, scale) in enumerate(FIXED_CHANNELS)}
+                for k, (name, units, long, scale) in enumerate(ROTOR_CHANNELS)}
         ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})})
         name = getattr(getattr(self.controller, "params", None), "name", type(self.controller).__name__)
         ds.attrs.update(turbine=self.turbine.name, strategy=name, wind_signal=self.wind_signal, dt=self.dt,

@@ -42,25 +42,16 @@ from fowtsim.sim.drivers import platform_dataset, static_equilibrium
 from fowtsim.sim.integrators import AB, AM, HISTORY, abm_correct, abm_predict, push_history
 from fowtsim.sim.platform import (RUNAWAY, PlatformModel, SimulationUnstable, _derivative,
                                   platform_initial_loads, platform_loads, step_loads, wave_ramp_factor)
-from fowtsim.sim.rotor import (body_sector_points, disk_area_weights, rotor_aero_step, rotor_platform_loads,
-                               rotor_pose)
+from fowtsim.sim.rotor import ROTOR_CHANNELS as BASE_ROTOR_CHANNELS
+from fowtsim.sim.rotor import (body_sector_points, check_wind_signal, disk_area_weights, rotor_aero_step,
+                               rotor_platform_loads, rotor_pose)
 from fowtsim.wind.field import WindField, sample_work
 
-WIND_SIGNALS = ("hub", "rotor_average")
 N_STATE = 13
 OMEGA = 12
 MAX_ROTOR_SPEED = 10.0  # rad/s: beyond this the rotor has run away
 
-ROTOR_CHANNELS = (  # name, units, long name, scale from SI
-    ("RotSpeed", "rpm", "rotor speed", 30.0 / np.pi),
-    ("BldPitch1", "deg", "blade pitch", 180.0 / np.pi),
-    ("GenTq", "kN m", "generator torque", 1e-3),
-    ("GenPwr", "kW", "generator power", 1e-3),
-    ("RotThrust", "kN", "rotor thrust (along the shaft)", 1e-3),
-    ("RotTorq", "kN m", "aerodynamic rotor torque", 1e-3),
-    ("Wind1VelX", "m/s", "hub-height wind (HHwind) at the moving hub", 1.0),
-    ("RAwind", "m/s", "rotor-disk-averaged wind (Eq. 33) over the moving disk", 1.0),
-    ("WindOp", "m/s", "operating-point wind of the controller", 1.0),
+ROTOR_CHANNELS = BASE_ROTOR_CHANNELS + (
     ("HubTVxi", "m/s", "hub fore-aft velocity (Eq. 23)", 1.0),
     ("RelWindX", "m/s", "relative wind at the hub, HHwind minus hub fore-aft velocity", 1.0),
 )
@@ -287,8 +278,7 @@ class FloatingTurbine:
     moordyn_dt: float = 0.001
 
     def __post_init__(self) -> None:
-        if self.wind_signal not in WIND_SIGNALS:
-            raise ValueError(f"wind signal must be one of {WIND_SIGNALS}, got {self.wind_signal!r}")
+        check_wind_signal(self.wind_signal)
         if self.thrust_ramp < 0:
             raise ValueError(f"thrust ramp must be >= 0 s, got {self.thrust_ramp}")
         if isinstance(self.controller, PaperController) and abs(self.controller.dt - self.platform.dt) > 1e-12:
@@ -374,8 +364,8 @@ class FloatingTurbine:
     def _initial(self, st, pitch, torque, external, platform, pose, aero, work, drive, rec_y, rec_rotor,
                  rec_tension):
         f0 = np.zeros(N_STATE)
-        ok, hh, ra, xdot = floating_initial(st.y, float(pitch), float(torque), self.ramp[0], external[0], st.hv, platform,
-                                            pose, aero, work, drive, rec_y, rec_rotor, rec_tension, f0)
+        ok, hh, ra, xdot = floating_initial(st.y, float(pitch), float(torque), self.ramp[0], external[0], st.hv,
+                                            platform, pose, aero, work, drive, rec_y, rec_rotor, rec_tension, f0)
         if not ok:
             raise SimulationUnstable("mooring did not converge at the initial pose", 0.0, st.y.copy(), step=0)
         push_history(st.f_hist, f0)
@@ -567,8 +557,7 @@ def imposed_motion(turbine: Turbine, disk: RotorDisk, wind: WindField, controlle
     imposed motion and the rotor's loads on the platform reference point."""
     if not isinstance(controller, PaperController):
         raise TypeError("imposed motion runs the paper's controller family (compiled loop)")
-    if wind_signal not in WIND_SIGNALS:
-        raise ValueError(f"wind signal must be one of {WIND_SIGNALS}, got {wind_signal!r}")
+    check_wind_signal(wind_signal)
     q = np.ascontiguousarray(q, float)
     v = np.ascontiguousarray(v, float)
     if q.shape != v.shape or q.ndim != 2 or q.shape[1] != 6:

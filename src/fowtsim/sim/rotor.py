@@ -21,6 +21,26 @@ from fowtsim._numerics.wrench import add_force
 from fowtsim.aero.rotor import disk_loads_kernel
 from fowtsim.wind.field import sample_field
 
+WIND_SIGNALS = ("hub", "rotor_average")
+
+# the rotor's output channels, in the column order both time loops record them
+ROTOR_CHANNELS = (  # name, units, long name, scale from SI
+    ("RotSpeed", "rpm", "rotor speed", 30.0 / np.pi),
+    ("BldPitch1", "deg", "blade pitch", 180.0 / np.pi),
+    ("GenTq", "kN m", "generator torque", 1e-3),
+    ("GenPwr", "kW", "generator power", 1e-3),
+    ("RotThrust", "kN", "rotor thrust (along the shaft)", 1e-3),
+    ("RotTorq", "kN m", "aerodynamic rotor torque", 1e-3),
+    ("Wind1VelX", "m/s", "hub-height wind (HHwind)", 1.0),
+    ("RAwind", "m/s", "rotor-disk-averaged wind (Eq. 33)", 1.0),
+    ("WindOp", "m/s", "operating-point wind of the controller", 1.0),
+)
+
+
+def check_wind_signal(signal: str) -> None:
+    if signal not in WIND_SIGNALS:
+        raise ValueError(f"wind signal must be one of {WIND_SIGNALS}, got {signal!r}")
+
 
 @njit
 def rotor_aero_step(t, omega, pitch, wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, sector_xyz,
