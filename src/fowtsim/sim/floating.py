@@ -59,7 +59,7 @@ C_OMEGA, C_PITCH, C_TORQUE, C_POWER, C_THRUST, C_AERO_TORQUE, C_HH, C_RA, C_WIND
     range(len(ROTOR_CHANNELS))
 
 STATUS_TEXT = {1: "non-finite or runaway platform state", 2: "a mooring line failed to converge",
-               3: "rotor run away or non-finite rotor loads"}
+               3: "rotor speed out of range (stalled or run away) or non-finite rotor loads"}
 
 
 @njit
