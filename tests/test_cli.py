@@ -1,9 +1,11 @@
-"""`fowtsim steady` writes the files the issue names. Kind: regression."""
+"""The command line and the public API: `fowtsim steady` writes the files the issue names;
+`import fowtsim` is lazy and `fowtsim.simulate` runs a case file. Kind: regression."""
 
 from __future__ import annotations
 
 import csv
 
+import pytest
 import xarray as xr
 from click.testing import CliRunner
 
@@ -40,3 +42,22 @@ def test_steady_writes_outputs(tmp_path):
 def test_info_prints_rotor_inertia():
     result = CliRunner().invoke(main, ["steady", "--info"])
     assert result.exit_code == 0 and "rotor inertia I_r" in result.output
+
+
+def test_the_public_api_is_lazy_and_runs_a_case_file(tmp_path):
+    import subprocess
+    import sys
+
+    code = "import sys, fowtsim; print('numba' in sys.modules, 'xarray' in sys.modules, sorted(fowtsim.__all__))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.startswith("False False")  # import fowtsim does no work
+    import fowtsim
+
+    path = tmp_path / "case.yaml"
+    path.write_text("kind: floating-turbine\nname: api\nduration: 20 s\ndt: 0.2 s\n"
+                    "rotor: {n_radial: 10, n_azimuth: 8}\nwind: {kind: steady, mean: 12}\noutput: {plots: false}\n")
+    run = fowtsim.simulate(path, tmp_path / "out")
+    assert (tmp_path / "out" / "api.nc").is_file()
+    assert float(run.dataset.RotSpeed.mean()) > 7.0
+    with pytest.raises(AttributeError, match="no attribute 'nonsense'"):
+        fowtsim.nonsense

@@ -1,19 +1,35 @@
 """fowtsim: fast coupled aero-hydro-mooring-servo simulation of floating offshore wind turbines.
 
 The public API is imported lazily so that ``import fowtsim`` does no work (no numba
-compilation, no file reading).
+compilation, no file reading)::
+
+    import fowtsim
+    case = fowtsim.load_case("examples/floating/table5_regular_12mps_modified.yaml")
+    run = fowtsim.simulate(case, "results/table5")       # run.dataset, run.statistics
+    spec, cases = fowtsim.load_sweep("examples/sweeps/regular_waves_fig19.yaml")
+    fowtsim.run_sweep(cases, "results/fig19", workers=2)  # Dask, resumable
 """
 
 from __future__ import annotations
 
 __version__ = "0.1.0"
 
-__all__ = ["load_turbine", "builtin_turbines", "__version__"]
+_LAZY = {
+    "load_turbine": "fowtsim.io.turbines",
+    "builtin_turbines": "fowtsim.io.turbines",
+    "load_platform": "fowtsim.io.platforms",
+    "load_case": "fowtsim.cases.schema",
+    "simulate": "fowtsim.cases.runner",
+    "load_sweep": "fowtsim.cases.sweep",
+    "run_sweep": "fowtsim.cases.sweep",
+}
+__all__ = [*_LAZY, "__version__"]
 
 
 def __getattr__(name: str):
-    if name in ("load_turbine", "builtin_turbines"):
-        from fowtsim.io import turbines
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'fowtsim' has no attribute {name!r}")
+    import importlib
 
-        return getattr(turbines, name)
-    raise AttributeError(f"module 'fowtsim' has no attribute {name!r}")
+    return getattr(importlib.import_module(module), name)

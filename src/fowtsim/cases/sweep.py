@@ -154,20 +154,13 @@ def _done(out: Path, name: str) -> bool:
 def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
     """Run one validated case (as JSON) into ``out_dir``; a worker's task. Returns
     {"case", "status", "message"}; a failure is written to ``<name>_failed.json``."""
-    from fowtsim.cases.schema import FixedTurbineCase, FloatingTurbineCase
+    from fowtsim.cases.runner import simulate
 
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     case = parse_case(json.loads(case_json), source)
     out = Path(out_dir)
-    src = Path(source) if source else None
     try:
-        if isinstance(case, FloatingTurbineCase):
-            from fowtsim.cases.floating_runs import run_floating_case as run
-        elif isinstance(case, FixedTurbineCase):
-            from fowtsim.cases.fixed_runs import run_fixed_case as run
-        else:
-            from fowtsim.cases.platform_runs import run_platform_case as run
-        run(case, out, source=src)
+        simulate(case, out, source=source)
         return {"case": case.name, "status": "ok", "message": ""}
     except Exception as exc:  # noqa: BLE001 - a sweep records every failure and goes on
         record = {"case": case.name, "status": "failed", "message": f"{type(exc).__name__}: {exc}"}

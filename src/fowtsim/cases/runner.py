@@ -1,0 +1,27 @@
+"""Run any validated case: the kind picks the runner."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def simulate(case, out_dir: str | Path | None = None, source: str | Path | None = None, progress=None):
+    """Run a case (a validated model, or the path of a case file) and, with ``out_dir``,
+    write its files. Returns the run: ``.dataset`` (xarray), ``.statistics``, ``.files``."""
+    from fowtsim.cases.schema import FixedTurbineCase, FloatingTurbineCase, load_case
+
+    if isinstance(case, (str, Path)):
+        source = Path(case)
+        case = load_case(source)
+    src = Path(source) if source is not None else None
+    if isinstance(case, FloatingTurbineCase):
+        from fowtsim.cases.floating_runs import run_floating_case
+
+        return run_floating_case(case, out_dir, source=src, progress=progress)
+    if isinstance(case, FixedTurbineCase):
+        from fowtsim.cases.fixed_runs import run_fixed_case
+
+        return run_fixed_case(case, out_dir, source=src)
+    from fowtsim.cases.platform_runs import run_platform_case
+
+    return run_platform_case(case, out_dir, source=src, progress=progress)
