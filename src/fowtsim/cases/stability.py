@@ -5,8 +5,10 @@ control strategy (and optionally one controller parameter), from coupled free de
 Each point is a floating-turbine case in still water and steady uniform wind that starts
 from the static equilibrium under the steady rotor loads, pitched by ``offset``; the
 damping ratio comes from the logarithmic decrement of the pitch peaks over the first
-cycles, after the slow surge-coupled drift is removed by a moving mean over one pitch
-period. A negative ratio is a growing oscillation: the negative aerodynamic damping of
+cycles, after the slow surge-coupled drift is removed by a moving mean over the
+platform's own pitch period (a free decay without the rotor). Strongly damped points
+(zeta above about 0.15) have too few clear peaks for a precise ratio: read them as
+"well damped". A negative ratio is a growing oscillation: the negative aerodynamic damping of
 the paper's Section 4.2.1. The cases run through the sweep runner (Dask, resume).
 """
 
@@ -21,9 +23,6 @@ import xarray as xr
 from fowtsim.cases.sweep import Sweep, SweepCase, expand_sweep, run_sweep
 from fowtsim.io.tables import write_csv
 from fowtsim.post.decay import decay_period_damping
-
-PITCH_PERIOD_GUESS = 28.0  # s, the VolturnUS-S pitch period, for the detrending window
-
 
 def stability_cases(strategies: Sequence[str], wind_speeds: Sequence[float], *, parameter: str | None = None,
                     values: Sequence[float] = (), offset_deg: float = 2.0, duration: float = 400.0,
@@ -41,12 +40,24 @@ def stability_cases(strategies: Sequence[str], wind_speeds: Sequence[float], *, 
     return expand_sweep(Sweep(kind="sweep", name=name, base=base, matrix=matrix))
 
 
-def pitch_damping(ds: xr.Dataset, period_guess: float = PITCH_PERIOD_GUESS, cycles: int = 5) -> tuple[float, float]:
-    """(period [s], damping ratio [-]) of the pitch oscillation of a coupled decay."""
+def platform_pitch_period(case) -> float:
+    """The pitch period [s] of the case's platform in still water without the rotor (a
+    free decay): the window of the moving mean that removes the surge-coupled drift."""
+    from fowtsim.cases.platform_runs import build_platform
+    from fowtsim.sim.drivers import free_decay
+
+    platform, mass = build_platform(case)
+    _, result = free_decay(platform, "pitch", 2.0, duration=300.0, dt=0.1, mass=mass)
+    return float(result["period_s"])
+
+
+def pitch_damping(ds: xr.Dataset, period: float, cycles: int = 5) -> tuple[float, float]:
+    """(period [s], damping ratio [-]) of the pitch oscillation of a coupled decay; the
+    drift is removed by a moving mean over ``period`` (the platform's pitch period)."""
     t = ds.time.values
     x = ds.PtfmPitch.values
     dt = t[1] - t[0]
-    n = max(int(round(period_guess / dt)), 1)
+    n = max(int(round(period / dt)), 1)
     kernel = np.ones(n) / n
     trend = np.convolve(np.pad(x, (n // 2, n - 1 - n // 2), mode="edge"), kernel, mode="valid")
     period, zeta, _ = decay_period_damping(t, x - trend, 0.0, max_cycles=cycles)
@@ -59,6 +70,7 @@ def stability_map(cases: list[SweepCase], out_dir: str | Path, *, workers: int =
     parameter value, pitch period and damping ratio) and ``stability_map.png``."""
     out = Path(out_dir)
     result = run_sweep(cases, out, workers=workers, serial=serial, progress=progress)
+    window = platform_pitch_period(cases[0].case)
     rows: dict[str, list] = {"strategy": [], "wind_speed": [], "parameter": [], "value": [], "period_s": [],
                              "damping_ratio": [], "status": []}
     key = f"control.parameters.{parameter}" if parameter else None
@@ -72,7 +84,7 @@ def stability_map(cases: list[SweepCase], out_dir: str | Path, *, workers: int =
         if path.is_file() or partial.is_file():
             # a run that went unstable still shows the growth rate up to the failure
             with xr.open_dataset(path if path.is_file() else partial) as ds:
-                period, zeta = pitch_damping(ds.load())
+                period, zeta = pitch_damping(ds.load(), window)
             rows["period_s"].append(period)
             rows["damping_ratio"].append(zeta)
             rows["status"].append("ok" if path.is_file() else result.failed.get(c.name, "unstable"))

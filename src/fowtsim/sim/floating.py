@@ -37,12 +37,14 @@ from fowtsim.aero.rotor import BemtState, RotorDisk
 from fowtsim.aero.steady import shaft_to_inertial
 from fowtsim.control import controller as ck
 from fowtsim.control.strategies import PaperController
+from fowtsim.model.platform import DOF_NAMES
 from fowtsim.model.turbine import Turbine
 from fowtsim.sim.drivers import platform_dataset, static_equilibrium
 from fowtsim.sim.integrators import AB, AM, HISTORY, abm_correct, abm_predict, push_history
 from fowtsim.sim.platform import (RUNAWAY, PlatformModel, SimulationUnstable, _derivative,
                                   platform_initial_loads, platform_loads, step_loads, wave_ramp_factor)
 from fowtsim.sim.rotor import ROTOR_CHANNELS as BASE_ROTOR_CHANNELS
+from fowtsim.sim.state import PLATFORM_CHANNELS
 from fowtsim.sim.rotor import (body_sector_points, check_wind_signal, disk_area_weights, rotor_aero_step,
                                rotor_platform_loads, rotor_pose)
 from fowtsim.wind.field import WindField, sample_work
@@ -364,15 +366,13 @@ class FloatingTurbine:
     def _initial(self, st, pitch, torque, external, platform, pose, aero, work, drive, rec_y, rec_rotor,
                  rec_tension):
         f0 = np.zeros(N_STATE)
-        ok, hh, ra, xdot = floating_initial(st.y, float(pitch), float(torque), self.ramp[0], external[0], st.hv,
+        ok, _, _, _ = floating_initial(st.y, float(pitch), float(torque), self.ramp[0], external[0], st.hv,
                                             platform, pose, aero, work, drive, rec_y, rec_rotor, rec_tension, f0)
         if not ok:
             raise SimulationUnstable("mooring did not converge at the initial pose", 0.0, st.y.copy(), step=0)
         push_history(st.f_hist, f0)
         st.n_hist = 1
         rec_rotor[0, C_WIND_OP] = np.nan
-        st.signal = hh if self.wind_signal == "hub" else ra
-        st.xdot = xdot
 
     def _fail(self, status: int, step: int, y: np.ndarray):
         t = step * self.platform.dt
@@ -464,8 +464,6 @@ class _LoopState:
     vel_hist: np.ndarray
     n_hist: int = 0
     head: int = 0
-    signal: float = 0.0
-    xdot: float = 0.0
 
 
 @njit
@@ -515,8 +513,6 @@ def harmonic_motion(dof: str, amplitude: float, frequency: float, n_steps: int, 
     A rotation turns the platform about the point ``about_height`` [m] on its centreline
     (the paper rotates about the system's CoM), so the reference point moves too.
     """
-    from fowtsim.model.platform import DOF_NAMES
-
     if dof not in DOF_NAMES:
         raise ValueError(f"dof must be one of {DOF_NAMES}, got {dof!r}")
     if not frequency > 0:
@@ -573,8 +569,6 @@ def imposed_motion(turbine: Turbine, disk: RotorDisk, wind: WindField, controlle
                                1.0 if wind_signal == "hub" else 0.0, grid, table, param, cstate, rec_rotor, rec_force)
     if done < n_steps + 1:
         raise RuntimeError(f"rotor run away or non-finite loads at t = {done * dt:.2f} s under imposed motion")
-    from fowtsim.sim.state import PLATFORM_CHANNELS
-
     t = np.arange(n_steps + 1) * dt
     data = {}
     for ch in PLATFORM_CHANNELS:
