@@ -21,7 +21,6 @@ from fowtsim.io.errors import InputFileError
 from fowtsim.io.tables import write_csv
 from fowtsim.io.turbines import load_turbine
 from fowtsim.post.statistics import channel_statistics
-from fowtsim.sim.drivers import static_equilibrium
 from fowtsim.sim.floating import FloatingTurbine
 from fowtsim.sim.platform import PlatformModel, SimulationUnstable
 
@@ -66,8 +65,7 @@ def run_floating_case(case: FloatingTurbineCase, out_dir: str | Path | None = No
     model = sim.platform
     ini = case.initial
     offset = np.array([ini.surge, ini.sway, ini.heave, *np.deg2rad([ini.roll, ini.pitch, ini.yaw])])
-    q_eq = static_equilibrium(model) if case.thrust_ramp > 0 else \
-        sim.steady_pose(op.rotor_speed, op.pitch, op.generator_torque)
+    q_eq = sim.initial_pose(op.rotor_speed, op.pitch, op.generator_torque)
     meta = {"case": case.name, "case_json": case.model_dump_json(), "mass_preset": case.mass,
             "mean_wind_speed": float(case.wind.mean if case.wind.mean is not None else sim.wind.propagation_speed),
             "rated_rotor_speed_rpm": sim.turbine.limits.rated_rotor_speed * 30 / np.pi}

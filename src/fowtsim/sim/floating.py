@@ -310,6 +310,13 @@ class FloatingTurbine:
             q = static_equilibrium(self.platform, self.rotor_loads_at(q, rotor_speed, pitch, torque))
         return q
 
+    def initial_pose(self, rotor_speed: float, pitch: float, torque: float) -> np.ndarray:
+        """Where a run starts: the equilibrium under the steady rotor loads, or without them
+        when the thrust is ramped in."""
+        if self.thrust_ramp > 0:
+            return static_equilibrium(self.platform)
+        return self.steady_pose(rotor_speed, pitch, torque)
+
     # -- running -----------------------------------------------------------------------
     def run(self, rotor_speed: float, pitch: float, torque: float, q0: np.ndarray | None = None,
             v0: np.ndarray | None = None, external_force: np.ndarray | None = None, meta: dict | None = None,
@@ -323,7 +330,7 @@ class FloatingTurbine:
         model = self.platform
         n = model.n_steps
         if q0 is None:
-            q0 = static_equilibrium(model) if self.thrust_ramp > 0 else self.steady_pose(rotor_speed, pitch, torque)
+            q0 = self.initial_pose(rotor_speed, pitch, torque)
         external = np.zeros((n + 1, 6)) if external_force is None else \
             np.ascontiguousarray(np.broadcast_to(external_force, (n + 1, 6)), float).copy()
         y = np.zeros(N_STATE)
