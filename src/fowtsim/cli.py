@@ -174,6 +174,7 @@ def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
     turbine (wind, waves and controller). Several bottom-fixed cases also get summary.csv
     and the Fig. 11 comparison; several floating ones floating_summary.csv and the
     statistics against wind speed per strategy."""
+    from fowtsim.cases.runner import simulate
     from fowtsim.cases.schema import FixedTurbineCase, FloatingTurbineCase, load_case
     from fowtsim.control.schedule import ControlError
     from fowtsim.sim.platform import SimulationUnstable
@@ -186,31 +187,15 @@ def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
         _fail(exc)
     fixed_runs, floating_runs = [], []
     for path, case in cases:
-        if isinstance(case, FloatingTurbineCase):
-            from fowtsim.cases.floating_runs import run_floating_case
-
-            with _progress(case.name) as progress:
-                try:
-                    result = run_floating_case(case, out_dir, source=path, progress=progress)
-                except errors as exc:
-                    _fail(exc)
-            floating_runs.append(result)
-        elif isinstance(case, FixedTurbineCase):
-            from fowtsim.cases.fixed_runs import run_fixed_case
-
+        with _progress(case.name) as progress:
             try:
-                result = run_fixed_case(case, out_dir, source=path)
+                result = simulate(case, out_dir, source=path, progress=progress)
             except errors as exc:
                 _fail(exc)
+        if isinstance(case, FloatingTurbineCase):
+            floating_runs.append(result)
+        elif isinstance(case, FixedTurbineCase):
             fixed_runs.append(result)
-        else:
-            from fowtsim.cases.platform_runs import run_platform_case
-
-            with _progress(case.name) as progress:
-                try:
-                    result = run_platform_case(case, out_dir, source=path, progress=progress)
-                except errors as exc:
-                    _fail(exc)
         _print_statistics(case.name, result)
     if len(fixed_runs) > 1:
         from fowtsim.cases.fixed_runs import summarise_fixed_runs

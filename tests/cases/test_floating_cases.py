@@ -105,3 +105,19 @@ def test_moordyn_lines_in_the_coupled_loop_agree_with_the_catenaries(tmp_path):
     assert float(md.PtfmSurge[-1]) == pytest.approx(float(qs.PtfmSurge[-1]), abs=0.3)
     assert float(md.PtfmPitch[-1]) == pytest.approx(float(qs.PtfmPitch[-1]), abs=0.1)
     np.testing.assert_allclose(md.FairTen1.values[-1], qs.FairTen1.values[-1], rtol=0.03)
+
+
+def test_a_windio_turbine_runs_on_the_platform():
+    """Any windIO turbine: the IEA 15 MW read from windIO's own YAML on VolturnUS-S."""
+    from fowtsim.cases.floating_runs import run_floating_case
+
+    case = parse_case({"kind": "floating-turbine", "name": "windio", "turbine": "IEA-15-240-RWT-windio",
+                       "duration": 200.0, "dt": 0.1, "rotor": {"n_radial": 20, "n_azimuth": 12},
+                       "wind": {"kind": "steady", "mean": 14.0}, "control": {"strategy": "modified"},
+                       "output": {"plots": False}})
+    ds = run_floating_case(case).dataset
+    assert ds.attrs["turbine"] != ""
+    late = ds.sel(time=slice(100, None))
+    assert float(late.RotSpeed.mean()) == pytest.approx(7.56, rel=0.01)
+    assert float(late.GenPwr.mean()) == pytest.approx(15000.0 * 0.998, rel=0.01)
+    assert 1.5 < float(late.PtfmPitch.mean()) < 4.0 and float(late.PtfmPitch.std()) < 0.2

@@ -4,6 +4,7 @@ default, bounds and description), so the documentation cannot drift from the cod
 from __future__ import annotations
 
 from fowtsim.cases.schema import FixedTurbineCase, FloatingTurbineCase, PlatformCase
+from fowtsim.cases.sweep import Sweep
 
 _BOUNDS = {"minimum": ">=", "exclusiveMinimum": ">", "maximum": "<=", "exclusiveMaximum": "<"}
 
@@ -46,7 +47,8 @@ def case_reference() -> str:
              "`\"2 MN\"`, `\"0.5 rad\"`. Unknown keys are errors.", ""]
     for title, model in (("Platform case (`kind: platform`, the default)", PlatformCase),
                          ("Bottom-fixed turbine case (`kind: fixed-turbine`)", FixedTurbineCase),
-                         ("Floating turbine case (`kind: floating-turbine`)", FloatingTurbineCase)):
+                         ("Floating turbine case (`kind: floating-turbine`)", FloatingTurbineCase),
+                         ("Sweep file (`kind: sweep`, `fowtsim sweep`)", Sweep)):
         schema = model.model_json_schema(by_alias=True)
         parts += [f"## {title}", "", "| key | type | default | meaning |", "| --- | --- | --- | --- |"]
         for key, typ, default, text in _rows(schema, schema.get("$defs", {})):
