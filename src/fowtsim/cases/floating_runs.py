@@ -20,6 +20,7 @@ from fowtsim.cases.turbine_setup import build_controller, build_wind, initial_op
 from fowtsim.io.errors import InputFileError
 from fowtsim.io.tables import write_csv
 from fowtsim.io.turbines import load_turbine
+from fowtsim.post.spectra import power_spectrum
 from fowtsim.post.statistics import channel_statistics
 from fowtsim.sim.floating import FloatingTurbine
 from fowtsim.sim.platform import PlatformModel, SimulationUnstable
@@ -122,13 +123,24 @@ def summary_rows(runs: list[FloatingRun]) -> dict[str, list]:
 
 def summarise_floating_runs(runs: list[FloatingRun], out_dir: str | Path, plots: bool = True) -> list[Path]:
     """``floating_summary.csv`` and, for several cases, the statistics against the mean
-    wind speed, one line per control strategy (Figs. 19, 21, 22, 24, 25)."""
+    wind speed, one line per control strategy (Figs. 19, 21, 22, 24, 25), the platform-pitch
+    spectra (Figs. 17, 23, 26) and thrust against hub velocity (Fig. 18), each over the
+    statistics window."""
     rows = summary_rows(runs)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     files = [write_csv(rows, out / "floating_summary.csv")]
     if plots and len(runs) > 1:
-        from fowtsim.plots.floating import plot_floating_summary
+        from fowtsim.plots.floating import plot_floating_summary, plot_pitch_spectra, plot_thrust_loops
 
         files.append(plot_floating_summary(rows, out / "floating_statistics.png"))
+        windows = [r.dataset.sel(time=slice(r.case.output.statistics_after, None)) for r in runs]
+        curves = []
+        for run, w in zip(runs, windows):
+            dt = float(run.dataset.attrs["dt"])
+            # 600 s segments resolve the pitch (0.036 Hz) and wave peaks; a shorter window is one segment
+            f, psd = power_spectrum(w.PtfmPitch.values, dt, segment=min(600.0, w.time.size * dt))
+            curves.append((run.case.name, f, psd))
+        files.append(plot_pitch_spectra(curves, out / "floating_pitch_psd.png"))
+        files.append(plot_thrust_loops(windows, [r.case.name for r in runs], out / "floating_thrust_loops.png"))
     return files

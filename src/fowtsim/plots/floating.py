@@ -70,3 +70,20 @@ def plot_floating_summary(rows: Mapping[str, list], path: str | Path) -> Path:
     axes[0, 0].legend(fontsize=8)
     fig.tight_layout()
     return save_figure(fig, path)
+
+
+def plot_pitch_spectra(curves: Sequence[tuple[str, np.ndarray, np.ndarray]], path: str | Path,
+                       f_max: float = 0.25) -> Path:
+    """Platform-pitch PSDs of several runs, mean removed (Figs. 17, 23, 26); ``curves`` =
+    (label, f [Hz], S [deg^2/Hz])."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for label, f, psd in curves:
+        keep = (f > 0) & (f <= f_max)
+        ax.semilogy(f[keep], psd[keep], lw=1.0, label=label)
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("platform pitch PSD [deg$^2$/Hz]")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return save_figure(fig, path)

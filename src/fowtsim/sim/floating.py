@@ -348,7 +348,9 @@ class FloatingTurbine:
         meta = dict(meta or {})
         name = getattr(getattr(self.controller, "params", None), "name", type(self.controller).__name__)
         meta.update(turbine=self.turbine.name, strategy=name, wind_signal=self.wind_signal,
-                    thrust_ramp=self.thrust_ramp, n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth)
+                    thrust_ramp=self.thrust_ramp, n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth,
+                    platform=model.platform.name, waves=model.waves.description, dt=model.dt,
+                    drag_model=model.drag_model, mooring_model=model.mooring_model)
         state = _LoopState(y, np.zeros((HISTORY, N_STATE)), model.lines.warm_start(),
                            model.radiation.empty_history())
         try:
