@@ -217,8 +217,10 @@ def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
               help="Dask worker processes on this machine (one thread each).")
 @click.option("--serial", is_flag=True, help="Run the cases one after another in this process.")
 @click.option("--scheduler", default=None, help="Address of a running Dask scheduler to use instead.")
+@click.option("--retry-failed", is_flag=True, help="Run again the cases that failed before.")
 @click.option("--dry-run", is_flag=True, help="List the cases and whether they are done; run nothing.")
-def sweep(sweep_file: Path, out_dir: Path, workers: int, serial: bool, scheduler: str | None, dry_run: bool) -> None:
+def sweep(sweep_file: Path, out_dir: Path, workers: int, serial: bool, scheduler: str | None, retry_failed: bool,
+          dry_run: bool) -> None:
     """Run a sweep file (a base case, linked rows and a matrix of overrides: DLC tables,
     parameter studies) on Dask or serially. Each case writes its own files; cases already
     done in the output folder are skipped, so a stopped sweep resumes. Writes
@@ -236,7 +238,8 @@ def sweep(sweep_file: Path, out_dir: Path, workers: int, serial: bool, scheduler
         click.echo(f"{len(cases)} cases")
         return
     with _progress(spec.name) as progress:
-        result = run_sweep(cases, out_dir, workers=workers, serial=serial, scheduler=scheduler, progress=progress)
+        result = run_sweep(cases, out_dir, workers=workers, serial=serial, scheduler=scheduler,
+                           retry_failed=retry_failed, progress=progress)
     click.echo(f"{len(result.ran)} ran, {len(result.skipped)} already done, {len(result.failed)} failed")
     for name, message in result.failed.items():
         click.echo(f"  {name}: {message}")

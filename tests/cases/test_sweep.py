@@ -52,27 +52,30 @@ def test_a_bad_value_names_the_case_before_anything_runs(tmp_path):
 
 def test_dask_sweep_writes_each_case_resumes_and_records_failures(tmp_path):
     path = tmp_path / "tiny.yaml"
-    # the third row has no mooring and a long run: the thrust pushes the platform away
-    adrift = "  - {wind.mean: 9}\n  - {mooring.model: none, duration: 4000}\n"
+    # the third row has no mooring and a 50 MN push: the platform runs away
+    adrift = "  - {wind.mean: 9}\n  - {mooring.model: none, external_load.fx: 50000000, duration: 4000}\n"
     path.write_text(SWEEP.replace("  - {wind.mean: 9}\n", adrift).replace("[baseline, modified]", "[modified]"))
     _, cases = load_sweep(path)
     out = tmp_path / "out"
     result = run_sweep(cases, out, workers=2)
     assert sorted(result.ran) == ["tiny_mean14_regular_height2_period9_modified", "tiny_mean9_modified"]
-    assert list(result.failed) == ["tiny_none_duration4000_modified"]
-    assert "unstable at t =" in result.failed["tiny_none_duration4000_modified"]
+    assert list(result.failed) == ["tiny_none_fx5e+07_duration4000_modified"]
+    assert "unstable at t =" in result.failed["tiny_none_fx5e+07_duration4000_modified"]
     for name in result.ran:
         assert (out / f"{name}.nc").is_file() and (out / f"{name}_statistics.csv").is_file()
     with open(out / "sweep_summary.csv") as fh:
         rows = {r["case"]: r for r in csv.DictReader(fh)}
     assert rows["tiny_mean9_modified"]["status"] == "ok"
-    assert rows["tiny_none_duration4000_modified"]["status"].startswith("failed")
+    assert rows["tiny_none_fx5e+07_duration4000_modified"]["status"].startswith("failed")
     assert float(rows["tiny_mean9_modified"]["RotSpeed_mean"]) < float(rows[
         "tiny_mean14_regular_height2_period9_modified"]["RotSpeed_mean"])
     stamp = (out / "tiny_mean9_modified.nc").stat().st_mtime_ns
     again = run_sweep(cases, out, serial=True)
     assert again.ran == [] and len(again.skipped) == 3
     assert (out / "tiny_mean9_modified.nc").stat().st_mtime_ns == stamp
+    # asked to retry, only the failed case runs again (and fails again)
+    retry = run_sweep(cases, out, serial=True, retry_failed=True)
+    assert list(retry.failed) == ["tiny_none_fx5e+07_duration4000_modified"] and len(retry.skipped) == 2
 
 
 def test_sweep_command_dry_run_and_serial_run(tmp_path):

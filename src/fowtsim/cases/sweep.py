@@ -146,9 +146,9 @@ def _text(path: Path | None) -> str | None:
     return str(Path(path).resolve()) if path is not None else None
 
 
-def _done(out: Path, name: str) -> bool:
-    return ((out / f"{name}.nc").is_file() and (out / f"{name}_statistics.csv").is_file()) or \
-        (out / f"{name}_failed.json").is_file()
+def _done(out: Path, name: str, retry_failed: bool = False) -> bool:
+    finished = (out / f"{name}.nc").is_file() and (out / f"{name}_statistics.csv").is_file()
+    return finished or (not retry_failed and (out / f"{name}_failed.json").is_file())
 
 
 def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
@@ -159,12 +159,14 @@ def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     case = parse_case(json.loads(case_json), source)
     out = Path(out_dir)
+    failed = out / f"{case.name}_failed.json"
     try:
         simulate(case, out, source=source)
+        failed.unlink(missing_ok=True)  # a retried case that now runs is no longer failed
         return {"case": case.name, "status": "ok", "message": ""}
     except Exception as exc:  # noqa: BLE001 - a sweep records every failure and goes on
         record = {"case": case.name, "status": "failed", "message": f"{type(exc).__name__}: {exc}"}
-        with atomic_path(out / f"{case.name}_failed.json") as tmp:
+        with atomic_path(failed) as tmp:
             Path(tmp).write_text(json.dumps(record, indent=1))
         return record
 
@@ -196,15 +198,17 @@ def write_summary(cases: list[SweepCase], out: Path) -> Path:
 
 
 def run_sweep(cases: list[SweepCase], out_dir: str | Path, *, workers: int = 2, serial: bool = False,
-              scheduler: str | None = None, progress: Callable[[int, int], None] | None = None) -> SweepResult:
+              scheduler: str | None = None, retry_failed: bool = False,
+              progress: Callable[[int, int], None] | None = None) -> SweepResult:
     """Run the cases not yet done: serially, on a local Dask cluster of ``workers``
-    single-threaded processes, or on the Dask scheduler at ``scheduler``."""
+    single-threaded processes, or on the Dask scheduler at ``scheduler`` (its workers must
+    see ``out_dir``). Failed cases are skipped too unless ``retry_failed``."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     result = SweepResult(cases)
     todo = []
     for c in cases:
-        if _done(out, c.name):
+        if _done(out, c.name, retry_failed):
             result.skipped.append(c.name)
         else:
             todo.append(c)
