@@ -24,6 +24,7 @@ run: $(VENV)/.installed
 
 test: $(VENV)/.installed
 	$(VENV)/bin/lint-imports
+	$(PY) -m pyflakes src tests benchmarks examples
 	$(PY) -m pytest -q
 
 bench: $(VENV)/.installed

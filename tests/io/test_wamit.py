@@ -70,7 +70,7 @@ def test_umaine_database_matches_the_platform_geometry(volturn):
 
 
 def test_missing_and_truncated_files_name_the_file(tmp_path):
-    root = _write_small(tmp_path, 1.0)
+    _write_small(tmp_path, 1.0)
     with pytest.raises(InputFileError, match="body.1.*not found"):
         read_wamit_1(tmp_path / "body.1x")
     lines = (tmp_path / "body.3").read_text().splitlines()

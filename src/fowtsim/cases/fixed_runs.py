@@ -9,13 +9,12 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from fowtsim.cases.platform_runs import write_run_files
+from fowtsim.cases.platform_runs import finish_run
 from fowtsim.cases.schema import FixedTurbineCase
 from fowtsim.cases.turbine_setup import build_controller, build_wind, initial_operating_point, turbine_schedule
 from fowtsim.io.errors import InputFileError
 from fowtsim.io.tables import write_csv
 from fowtsim.io.turbines import load_turbine
-from fowtsim.post.statistics import channel_statistics
 from fowtsim.sim.fixed import FixedTurbine
 
 SUMMARY_CHANNELS = ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust", "Wind1VelX", "RAwind")
@@ -49,16 +48,12 @@ def run_fixed_case(case: FixedTurbineCase, out_dir: str | Path | None = None,
         if hasattr(controller, "close"):
             controller.close()
     ds.attrs.update(case=case.name, case_json=case.model_dump_json(), mean_wind_speed=mean)
-    stats = channel_statistics(ds, case.output.statistics_after)
-    files: list[Path] = []
-    if out_dir is not None:
-        plot = None
-        if case.output.plots:
-            from fowtsim.plots.fixed import plot_fixed_series
 
-            def plot(path):
-                return plot_fixed_series(ds, path, case.name)
-        files = write_run_files(ds, stats, Path(out_dir), case.name, plot)
+    def plot(path):
+        from fowtsim.plots.fixed import plot_fixed_series
+
+        return plot_fixed_series(ds, path, case.name)
+    stats, files = finish_run(ds, case, out_dir, plot)
     return FixedRun(case, ds, stats, files)
 
 

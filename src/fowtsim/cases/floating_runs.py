@@ -13,15 +13,13 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from fowtsim.cases.platform_runs import (_external_series, build_platform, build_waves, write_netcdf,
-                                         write_run_files)
+from fowtsim.cases.platform_runs import _external_series, build_platform, build_waves, finish_run, save_partial
 from fowtsim.cases.schema import FloatingTurbineCase
 from fowtsim.cases.turbine_setup import build_controller, build_wind, initial_operating_point, turbine_schedule
 from fowtsim.io.errors import InputFileError
 from fowtsim.io.tables import write_csv
 from fowtsim.io.turbines import load_turbine
 from fowtsim.post.spectra import power_spectrum
-from fowtsim.post.statistics import channel_statistics
 from fowtsim.sim.floating import FloatingTurbine
 from fowtsim.sim.platform import PlatformModel, SimulationUnstable
 
@@ -75,23 +73,17 @@ def run_floating_case(case: FloatingTurbineCase, out_dir: str | Path | None = No
         ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q_eq + offset,
                      external_force=_external_series(case, model.n_steps, model.dt), meta=meta, progress=progress)
     except SimulationUnstable as exc:
-        if out is not None and exc.partial is not None:
-            out.mkdir(parents=True, exist_ok=True)
-            write_netcdf(exc.partial, out / f"{case.name}_failed.nc")
+        save_partial(exc, out, case.name)
         raise
     finally:
         if hasattr(sim.controller, "close"):
             sim.controller.close()
-    stats = channel_statistics(ds, case.output.statistics_after)
-    files: list[Path] = []
-    if out is not None:
-        plot = None
-        if case.output.plots:
-            from fowtsim.plots.floating import plot_floating_series
 
-            def plot(path):
-                return plot_floating_series(ds, path, f"{case.name}: {model.waves.description}")
-        files = write_run_files(ds, stats, out, case.name, plot)
+    def plot(path):
+        from fowtsim.plots.floating import plot_floating_series
+
+        return plot_floating_series(ds, path, f"{case.name}: {model.waves.description}")
+    stats, files = finish_run(ds, case, out, plot)
     return FloatingRun(case, ds, stats, files)
 
 

@@ -47,6 +47,22 @@ def write_run_files(ds: xr.Dataset, stats: dict, out: Path, name: str, plot=None
     return files
 
 
+def finish_run(ds: xr.Dataset, case, out: Path | None, plot) -> tuple[dict, list[Path]]:
+    """Statistics over the case's window and, with ``out``, the run's files; ``plot(path)``
+    draws the figure when the case asks for plots."""
+    stats = channel_statistics(ds, case.output.statistics_after)
+    if out is None:
+        return stats, []
+    return stats, write_run_files(ds, stats, Path(out), case.name, plot if case.output.plots else None)
+
+
+def save_partial(exc: SimulationUnstable, out: Path | None, name: str) -> None:
+    """The time series of an unstable run up to the failure, as ``<name>_failed.nc``."""
+    if out is not None and exc.partial is not None:
+        Path(out).mkdir(parents=True, exist_ok=True)
+        write_netcdf(exc.partial, Path(out) / f"{name}_failed.nc")
+
+
 def build_platform(case: PlatformCase, source: Path | None = None) -> tuple[Platform, object]:
     """The platform of a case, with its mass preset and water depth; checks the depth."""
     platform = load_platform(case.platform, case.members_from)
@@ -121,20 +137,14 @@ def run_platform_case(case: PlatformCase, out_dir: str | Path | None = None,
         ds = simulate_platform(model, q0, external_force=external, moordyn_dt=case.mooring.moordyn_dt,
                                meta=meta, progress=progress)
     except SimulationUnstable as exc:
-        if out is not None and exc.partial is not None:
-            out.mkdir(parents=True, exist_ok=True)
-            write_netcdf(exc.partial, out / f"{case.name}_failed.nc")
+        save_partial(exc, out, case.name)
         raise
-    stats = channel_statistics(ds, case.output.statistics_after)
-    files: list[Path] = []
-    if out is not None:
-        plot = None
-        if case.output.plots:
-            from fowtsim.plots.platform import plot_platform_series
 
-            def plot(path):
-                return plot_platform_series(ds, path, f"{case.name}: {waves.description}")
-        files = write_run_files(ds, stats, out, case.name, plot)
+    def plot(path):
+        from fowtsim.plots.platform import plot_platform_series
+
+        return plot_platform_series(ds, path, f"{case.name}: {waves.description}")
+    stats, files = finish_run(ds, case, out, plot)
     return PlatformRun(ds, stats, files)
 
 

@@ -56,7 +56,7 @@ def _curve(data: dict, dotted: str, path: Path) -> tuple[np.ndarray, np.ndarray]
     except (KeyError, TypeError, ValueError):
         raise InputFileError(path, "expected a {grid, values} pair of numbers", dotted) from None
     if grid.shape != values.shape or grid.size < 2:
-        raise InputFileError(path, f"grid and values differ in length or have < 2 points", dotted)
+        raise InputFileError(path, "grid and values differ in length or have < 2 points", dotted)
     return grid, values
 
 
