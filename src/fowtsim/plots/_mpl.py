@@ -23,3 +23,21 @@ def save_figure(fig, path: str | Path, dpi: int = 120) -> Path:
         fig.savefig(tmp, dpi=dpi, format="png")
     pyplot().close(fig)
     return Path(path)
+
+
+def channel_panels(axes, ds, names) -> None:
+    """Each named channel of ``ds`` against time on its own axis, labelled with its units."""
+    t = ds.time.values
+    for ax, name in zip(axes, names):
+        ax.plot(t, ds[name].values, lw=0.8)
+        ax.set_ylabel(f"{name} [{ds[name].attrs.get('units', '')}]")
+
+
+def finish_series_figure(fig, axes, ds, title: str) -> None:
+    """Grid, time labels on the bottom row, and the run's strategy and wind signal in the title."""
+    for ax in axes.flat:
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("time [s]")
+    fig.suptitle(f"{title} ({ds.attrs.get('strategy', '')}, {ds.attrs.get('wind_signal', '')} signal)")
+    fig.tight_layout()

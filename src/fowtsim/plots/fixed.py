@@ -8,7 +8,7 @@ from typing import Mapping
 
 import numpy as np
 
-from fowtsim.plots._mpl import pyplot, save_figure
+from fowtsim.plots._mpl import channel_panels, finish_series_figure, pyplot, save_figure
 
 
 def plot_fixed_series(ds, path: str | Path, title: str = "") -> Path:
@@ -21,15 +21,8 @@ def plot_fixed_series(ds, path: str | Path, title: str = "") -> Path:
     ax.plot(t, ds.WindOp.values, lw=1.0, label="controller signal")
     ax.set_ylabel("wind [m/s]")
     ax.legend(fontsize=7)
-    for ax, name in zip(axes.flat[1:], ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust")):
-        ax.plot(t, ds[name].values, lw=0.8)
-        ax.set_ylabel(f"{name} [{ds[name].attrs.get('units', '')}]")
-    for ax in axes.flat:
-        ax.grid(alpha=0.3)
-    for ax in axes[-1]:
-        ax.set_xlabel("time [s]")
-    fig.suptitle(f"{title} ({ds.attrs.get('strategy', '')}, {ds.attrs.get('wind_signal', '')} signal)")
-    fig.tight_layout()
+    channel_panels(axes.flat[1:], ds, ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust"))
+    finish_series_figure(fig, axes, ds, title)
     return save_figure(fig, path)
 
 

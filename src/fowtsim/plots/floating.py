@@ -9,23 +9,15 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from fowtsim.plots._mpl import pyplot, save_figure
+from fowtsim.plots._mpl import channel_panels, finish_series_figure, pyplot, save_figure
 
 SERIES = ("PtfmPitch", "RelWindX", "BldPitch1", "RotThrust", "RotSpeed", "PtfmSurge")
 
 
 def plot_floating_series(ds, path: str | Path, title: str = "") -> Path:
-    plt = pyplot()
-    t = ds.time.values
-    fig, axes = plt.subplots(3, 2, figsize=(11, 8), sharex=True)
-    for ax, name in zip(axes.flat, SERIES):
-        ax.plot(t, ds[name].values, lw=0.8)
-        ax.set_ylabel(f"{name} [{ds[name].attrs.get('units', '')}]")
-        ax.grid(alpha=0.3)
-    for ax in axes[-1]:
-        ax.set_xlabel("time [s]")
-    fig.suptitle(f"{title} ({ds.attrs.get('strategy', '')}, {ds.attrs.get('wind_signal', '')} signal)")
-    fig.tight_layout()
+    fig, axes = pyplot().subplots(3, 2, figsize=(11, 8), sharex=True)
+    channel_panels(axes.flat, ds, SERIES)
+    finish_series_figure(fig, axes, ds, title)
     return save_figure(fig, path)
 
 
