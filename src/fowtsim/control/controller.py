@@ -12,6 +12,8 @@ One step, every control period dt:
    integrator integrates its weighted error, stops while its actuator is saturated (no
    wind-up) and, once its loop is wholly inactive, leaks to zero (time constant 5 s);
 5. platform-motion feedback beta_c = k_beta x_hub_f, tau_c = k_tau x_hub_f (Eqs. 21-22);
+   a constant k_beta, and a scheduled one when ``P_KBETA_WEIGHTED`` is set (the linearised
+   modified strategy), act with the pitch loop's region weight;
 6. actuator limits: pitch range and rate, torque range and slew.
 
 Strategies differ only in their parameters (see :mod:`fowtsim.control.strategies`).
@@ -28,8 +30,9 @@ S_WIND, S_XDOT, S_INT_PITCH, S_INT_TORQUE, S_PITCH, S_TORQUE, S_READY = range(7)
 N_STATE = 7
 # parameter slots (scalars)
 (P_DT, P_WIND_FILTER, P_XDOT_FILTER, P_RELATIVE, P_RATED_WIND, P_PITCH_MIN, P_PITCH_MAX,
- P_PITCH_RATE, P_TORQUE_MAX, P_TORQUE_RATE, P_KBETA_SCALE, P_KTAU_SCALE, P_KBETA_CONST) = range(13)
-N_PARAM = 13
+ P_PITCH_RATE, P_TORQUE_MAX, P_TORQUE_RATE, P_KBETA_SCALE, P_KTAU_SCALE, P_KBETA_CONST,
+ P_KBETA_WEIGHTED) = range(14)
+N_PARAM = 14
 SWITCH_HALF_WIDTH = 0.5  # m/s around rated wind
 LEAK_TIME = 5.0          # s, decay of the inactive integrator
 
@@ -54,6 +57,7 @@ def _lookup(x, grid, table, row):
 
 # rows of the packed schedule table
 R_OMEGA, R_PITCH, R_TORQUE, R_PKP, R_PKI, R_TKP, R_TKI, R_KBETA, R_KTAU = range(9)
+N_ROWS = 9
 
 
 @njit
@@ -88,6 +92,8 @@ def controller_step(omega, wind, x_hub_dot, grid, table, param, state, out):
     w_pitch = s * s * (3.0 - 2.0 * s)
     if param[P_KBETA_CONST] > 0.0:
         k_beta = param[P_KBETA_CONST] * w_pitch
+    elif param[P_KBETA_WEIGHTED] > 0.0:
+        k_beta *= w_pitch
     err = omega - omega_ref
     leak = dt / LEAK_TIME
     pitch_prev = state[S_PITCH]

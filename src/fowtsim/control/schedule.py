@@ -21,6 +21,17 @@ on: a turbulent wind keeps the operating point in this band much of the time. k_
 follows Eq. (31) with this k_beta. The polynomial needs the operating points a few
 hundredths of a m/s apart near rated (``control_schedule`` adds them); with a coarser
 table the bounded Eq. (29) is used as it is.
+
+The linearised form of the modified strategy (the default, see
+:mod:`fowtsim.control.strategies`) uses the first-order sum of the relative-wind schedule
+and Eqs. (29, 31) instead: with dOmega/dV = 0 above rated, Eq. (29) is
+k_beta = dbeta_ss/dV + (dF/dV)_open / (dF/dbeta), and the schedule's own response to the
+hub velocity, -dbeta_ss/dV x_hub, cancels its first term, so the net pitch answer to the
+hub velocity is the thrust-neutral gain ``k_beta_linear`` = (dF/dV)/(dF/dbeta) (partial
+derivatives at constant speed and pitch; finite at rated, -1.8 .. -1.0 deg/(m/s) for the
+IEA 15 MW). The torque gain that keeps the aerodynamic torque balanced (Eq. 30 = 0) is then
+``k_tau_linear`` = -dtau/dV + k_beta_linear dtau/dbeta, which above rated equals Eq. (31)
+with the unbounded Eq. (29) and below rated is -dtau/dV at fixed pitch.
 """
 
 from __future__ import annotations
@@ -62,6 +73,8 @@ class ControlSchedule:
     k_beta_eq29: np.ndarray
     k_beta: np.ndarray
     k_tau: np.ndarray
+    k_beta_linear: np.ndarray
+    k_tau_linear: np.ndarray
     rated_wind_speed: float
     rotor_inertia: float
     pitch_tuning: tuple[float, float]
@@ -120,12 +133,17 @@ class ControlSchedule:
             poly = np.polyfit(x[support], target[support], 10)
             k_beta[band] = np.clip(np.polyval(poly, x[band]), 0.0, k_beta_max)
         k_tau = -dtau_cl + k_beta * dtau_db
+        dthr_dv = np.array([p.dthrust_dv for p in points])
+        dtau_dv = np.array([p.dtau_dv for p in points])
+        k_beta_linear = np.where(above, dthr_dv / dthr_db, 0.0)
+        k_tau_linear = -dtau_dv + k_beta_linear * dtau_db
         return ControlSchedule(
             wind_speed=v, rotor_speed=np.array([p.rotor_speed for p in points]),
             pitch=np.array([p.pitch for p in points]),
             generator_torque=np.array([p.generator_torque for p in points]),
             above_rated=above, pitch_kp=kp_b, pitch_ki=ki_b, torque_kp=kp_t, torque_ki=ki_t,
             k_beta_eq29=k_beta_eq29, k_beta=k_beta, k_tau=k_tau,
+            k_beta_linear=k_beta_linear, k_tau_linear=k_tau_linear,
             rated_wind_speed=float(rated_wind_speed), rotor_inertia=float(inertia),
             pitch_tuning=tuple(pitch_tuning), torque_tuning=tuple(torque_tuning))
 
@@ -139,4 +157,6 @@ class ControlSchedule:
             "torque_kp_nm_s": self.torque_kp, "torque_ki_nm": self.torque_ki,
             "k_beta_eq29_deg_s_per_m": self.k_beta_eq29 * deg, "k_beta_deg_s_per_m": self.k_beta * deg,
             "k_tau_nm_s_per_m": self.k_tau,
+            "k_beta_linear_deg_s_per_m": self.k_beta_linear * deg,
+            "k_tau_linear_nm_s_per_m": self.k_tau_linear,
         }

@@ -29,6 +29,19 @@ class StrategyParameters:
     operating point from the wind signal minus the hub velocity (the paper's choice) or
     from the inflow wind (the conventional controller). Filters are first-order low-pass
     corner frequencies [rad/s].
+
+    ``feedback_form`` (with ``k_beta="scheduled"`` and the relative wind): how the hub
+    velocity reaches the commands. "schedule" is the paper's literal form: the schedule
+    (steady pitch, torque, reference speed, gains) looked up at the relative wind
+    V_f - x_hub_f, plus k_beta (Eq. 29, bounded near rated) and k_tau (Eq. 31) times the
+    hub velocity. "linearised" (the modified strategy's default) is its first-order
+    equivalent without the singularity at rated: the schedule at the filtered wind V_f and
+    the hub velocity through the thrust-neutral gain k_beta_linear = (dF/dV)/(dF/dbeta)
+    and k_tau_linear = -dtau/dV + k_beta_linear dtau/dbeta (see
+    :mod:`fowtsim.control.schedule`). Near rated the literal form carries the platform's
+    velocity across the kink of the schedule (fine pitch below rated, steep pitch and
+    capped torque above), where the feed-forward and the bounded gains no longer cancel;
+    docs/theory.md has the measurements.
     """
 
     name: str
@@ -43,6 +56,7 @@ class StrategyParameters:
     wind_filter: float = 0.5
     hub_velocity_filter: float = 1.0
     max_pitch_rate: float | None = None  # rad/s; None: the turbine's (2 deg/s for the IEA 15 MW)
+    feedback_form: str = "schedule"
 
     def __post_init__(self) -> None:
         if self.k_beta not in ("none", "constant", "scheduled"):
@@ -51,14 +65,23 @@ class StrategyParameters:
                     "hub_velocity_filter"):
             if not getattr(self, key) > 0:
                 raise ControlError(f"{key} must be positive, got {getattr(self, key)}")
+        if self.feedback_form not in FEEDBACK_FORMS:
+            raise ControlError(f"feedback_form must be one of {', '.join(FEEDBACK_FORMS)}, "
+                               f"got {self.feedback_form!r}")
+        if self.feedback_form == "linearised" and not (self.k_beta == "scheduled" and self.relative_wind):
+            raise ControlError("feedback_form 'linearised' is the first-order form of the relative-wind "
+                               "schedule with k_beta 'scheduled' (the modified strategy); got "
+                               f"k_beta {self.k_beta!r}, relative_wind {self.relative_wind}")
         if self.max_pitch_rate is not None and not self.max_pitch_rate > 0:
             raise ControlError(f"max_pitch_rate must be positive, got {self.max_pitch_rate}")
 
 
+FEEDBACK_FORMS = ("schedule", "linearised")
+
 STRATEGIES: dict[str, StrategyParameters] = {
     "baseline": StrategyParameters("baseline"),
     "const_kbeta": StrategyParameters("const_kbeta", k_beta="constant"),
-    "modified": StrategyParameters("modified", k_beta="scheduled", k_tau=True),
+    "modified": StrategyParameters("modified", k_beta="scheduled", k_tau=True, feedback_form="linearised"),
     "conventional": StrategyParameters("conventional", pitch_omega=0.3, relative_wind=False),
     "detuned": StrategyParameters("detuned", pitch_omega=0.2, relative_wind=False),
 }
@@ -83,7 +106,8 @@ class PaperController:
             raise ControlError(f"control time step must be positive, got {dt}")
         self.turbine, self.schedule, self.params, self.dt = turbine, schedule, params, dt
         self.grid = np.ascontiguousarray(schedule.wind_speed, float)
-        table = np.zeros((9, self.grid.size))
+        linearised = params.feedback_form == "linearised"
+        table = np.zeros((kernel.N_ROWS, self.grid.size))
         table[kernel.R_OMEGA] = schedule.rotor_speed
         table[kernel.R_PITCH] = schedule.pitch
         table[kernel.R_TORQUE] = schedule.generator_torque
@@ -91,14 +115,15 @@ class PaperController:
         table[kernel.R_PKI] = schedule.pitch_ki
         table[kernel.R_TKP] = schedule.torque_kp
         table[kernel.R_TKI] = schedule.torque_ki
-        table[kernel.R_KBETA] = schedule.k_beta
-        table[kernel.R_KTAU] = schedule.k_tau
+        table[kernel.R_KBETA] = schedule.k_beta_linear if linearised else schedule.k_beta
+        table[kernel.R_KTAU] = schedule.k_tau_linear if linearised else schedule.k_tau
         self.table = table
         p = np.zeros(kernel.N_PARAM)
         p[kernel.P_DT] = dt
         p[kernel.P_WIND_FILTER] = params.wind_filter
         p[kernel.P_XDOT_FILTER] = params.hub_velocity_filter
-        p[kernel.P_RELATIVE] = 1.0 if params.relative_wind else 0.0
+        # the linearised form carries the relative wind in its gains, not in the look-up
+        p[kernel.P_RELATIVE] = 1.0 if params.relative_wind and not linearised else 0.0
         p[kernel.P_RATED_WIND] = schedule.rated_wind_speed
         p[kernel.P_PITCH_MIN] = lim.min_pitch
         p[kernel.P_PITCH_MAX] = lim.max_pitch
@@ -108,6 +133,7 @@ class PaperController:
         p[kernel.P_KBETA_SCALE] = 1.0 if params.k_beta == "scheduled" else 0.0
         p[kernel.P_KTAU_SCALE] = 1.0 if params.k_tau else 0.0
         p[kernel.P_KBETA_CONST] = params.constant_k_beta if params.k_beta == "constant" else 0.0
+        p[kernel.P_KBETA_WEIGHTED] = 1.0 if linearised else 0.0
         self.param = p
         self.state = np.zeros(kernel.N_STATE)
         self.out = np.zeros(4)
