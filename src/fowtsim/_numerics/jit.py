@@ -4,13 +4,47 @@ Every compiled kernel is cached on disk (``cache=True``) so that compilation is 
 once per machine, not once per process. ``NUMBA_DISABLE_JIT=1`` is honoured by numba
 itself and turns every kernel back into plain Python, which is how the kernels are
 debugged and how coverage sees them.
+
+numba checks a cached kernel against its own source file only, not against the kernels it
+calls from other modules: after an edit of, say, the controller step, the floating-turbine
+loop that calls it would load its stale machine code and give the old results without a
+word. So the cache lives in a folder keyed by a hash of every source file of fowtsim and
+the numba version (``$FOWTSIM_CACHE_DIR/numba/<hash>``, or ``~/.cache/fowtsim/numba/<hash>``):
+any change of the package compiles afresh. A ``NUMBA_CACHE_DIR`` the user sets is used as
+it is.
 """
 
 from __future__ import annotations
 
+import hashlib
+import os
+from pathlib import Path
 from typing import Any, Callable
 
 import numba
+
+
+def cache_root() -> Path:
+    """``$FOWTSIM_CACHE_DIR``, else ``fowtsim`` in the XDG cache folder (``~/.cache``)."""
+    if os.environ.get("FOWTSIM_CACHE_DIR"):
+        return Path(os.environ["FOWTSIM_CACHE_DIR"])
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "fowtsim"
+
+
+def source_hash(package: Path | None = None) -> str:
+    """A hash of the Python sources under ``package`` (default: fowtsim's own) and the
+    numba version (16 hex digits)."""
+    package = package or Path(__file__).resolve().parents[1]
+    digest = hashlib.sha256(numba.__version__.encode())
+    for path in sorted(package.rglob("*.py")):
+        digest.update(path.relative_to(package).as_posix().encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+if not os.environ.get("NUMBA_CACHE_DIR"):
+    # must be set before the first kernel is decorated: numba's cache locator reads it then
+    numba.config.CACHE_DIR = str(cache_root() / "numba" / source_hash())
 
 
 def njit(func: Callable | None = None, /, **kwargs: Any) -> Callable:

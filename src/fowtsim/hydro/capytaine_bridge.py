@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fowtsim._numerics.jit import cache_root
 from fowtsim.model.platform import Member
 
 log = logging.getLogger(__name__)
@@ -32,10 +33,7 @@ CAPYTAINE_INSTALL = "pip install capytaine"
 
 def cache_dir() -> Path:
     """``$FOWTSIM_CACHE_DIR`` or the XDG cache folder, ``fowtsim/capytaine`` inside it."""
-    root = os.environ.get("FOWTSIM_CACHE_DIR") or os.environ.get("XDG_CACHE_HOME") \
-        or str(Path.home() / ".cache")
-    base = Path(root) if os.environ.get("FOWTSIM_CACHE_DIR") else Path(root) / "fowtsim"
-    return base / "capytaine"
+    return cache_root() / "capytaine"
 
 
 def _capytaine():
