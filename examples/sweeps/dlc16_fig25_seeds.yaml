@@ -1,6 +1,6 @@
 # Paper Section 4.2.2.2, Fig. 25: the overspeed ratio of the constant k_beta and the
 # modified strategies over the DLC 1.6 cases of Table 4, with three seeds (wind and waves)
-# each: 7 x 3 x 2 one-hour cases, about 20 minutes on 2 workers.
+# each: 7 x 3 x 2 one-hour cases.
 kind: sweep
 name: fig25
 base:

@@ -2,7 +2,7 @@
 # (inflow-wind operating point: omega_des 0.3, the detuned 0.2 and 0.04) in DLC 1.6 at
 # 12 m/s (IEC class B turbulence, JONSWAP Hs 8.5 m, Tp 13.1 s, gamma 2.75), one hour,
 # Table-1 mass, statistics after 300 s, with three seeds (wind and waves). 12 one-hour
-# cases, about 5 minutes on 2 workers.
+# cases.
 kind: sweep
 name: table6
 base:
