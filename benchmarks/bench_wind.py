@@ -24,11 +24,11 @@ from fowtsim.wind.turbulence import TurbulenceSpec, generate_turbulence  # noqa:
 
 
 @njit
-def interpolate_every_step(args, dt, n_steps, xyz, out, offsets, weights):
+def interpolate_every_step(grid, dt, n_steps, xyz, out, work):
     """The disk at every step; returns a checksum so that no step can be optimised away."""
     total = 0.0
     for k in range(n_steps):
-        sample_field(*args, k * dt, xyz, out, offsets, weights)
+        sample_field(grid, k * dt, xyz, out, work)
         total += out[0, 0]
     return total
 
@@ -45,14 +45,14 @@ def main() -> dict:
     pts[:, 0] = -5.0 - 0.1 * (pts[:, 2] - spec.hub_height)
     xyz = np.ascontiguousarray(pts.T)
     out = np.empty((pts.shape[0], 3))
-    offsets, weights = sample_work(pts.shape[0])
-    args = field.kernel_args()
+    work = sample_work(pts.shape[0])
+    grid = field.grid()
     n = field.n_steps
-    interpolate_every_step(args, spec.dt, 2, xyz, out, offsets, weights)
+    interpolate_every_step(grid, spec.dt, 2, xyz, out, work)
     best = np.inf
     for _ in range(3):
         t1 = time.perf_counter()
-        interpolate_every_step(args, spec.dt, n, xyz, out, offsets, weights)
+        interpolate_every_step(grid, spec.dt, n, xyz, out, work)
         best = min(best, (time.perf_counter() - t1) / n)
     t2 = time.perf_counter()
     for k in range(20000):

@@ -10,11 +10,11 @@ from pathlib import Path
 import click
 import numpy as np
 
-from fowtsim.io.errors import InputFileError
+from fowtsim.errors import FowtsimError
 from fowtsim.io.turbines import DEFAULT_TURBINE, MissingDependencyError
-from fowtsim.model.rotor import ModelError
 
-_USER_ERRORS = (InputFileError, ModelError, MissingDependencyError, FileNotFoundError)
+# an error fowtsim raises on purpose is the user's to read; anything else is a bug and shows its traceback
+_USER_ERRORS = (FowtsimError, FileNotFoundError)
 
 
 @contextlib.contextmanager
@@ -176,11 +176,7 @@ def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
     statistics against wind speed per strategy."""
     from fowtsim.cases.runner import simulate
     from fowtsim.cases.schema import FixedTurbineCase, FloatingTurbineCase, load_case
-    from fowtsim.control.schedule import ControlError
-    from fowtsim.sim.platform import SimulationUnstable
-    from fowtsim.wind.field import WindFieldError
 
-    errors = (*_USER_ERRORS, SimulationUnstable, ControlError, WindFieldError, RuntimeError)
     try:
         cases = [(path, load_case(path)) for path in case_files]
     except _USER_ERRORS as exc:
@@ -190,7 +186,7 @@ def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
         with _progress(case.name) as progress:
             try:
                 result = simulate(case, out_dir, source=path, progress=progress)
-            except errors as exc:
+            except _USER_ERRORS as exc:
                 _fail(exc)
         if isinstance(case, FloatingTurbineCase):
             floating_runs.append(result)
@@ -344,7 +340,6 @@ def wind(mean_speed, turbulence_intensity, turbulence_class, duration, dt, seed,
     """IEC Kaimal turbulent wind: .bts and NetCDF field, HHwind/RAwind series, spectra."""
     from fowtsim.cases.wind_study import wind_study
     from fowtsim.io.turbines import load_turbine
-    from fowtsim.wind.field import WindFieldError
     from fowtsim.wind.turbulence import TurbulenceSpec
 
     try:
@@ -353,13 +348,13 @@ def wind(mean_speed, turbulence_intensity, turbulence_class, duration, dt, seed,
                               hub_height=hub_height, width=width, height=width, n_y=n_points, n_z=n_points,
                               shear_exponent=shear_exponent)
         rotor = load_turbine(turbine_name).rotor
-    except (*_USER_ERRORS, WindFieldError) as exc:
+    except _USER_ERRORS as exc:
         _fail(exc)
     with _progress("generating") as progress:
         try:
             study = wind_study(spec, out_dir, rotor_radius=rotor.tip_radius, hub_radius=rotor.hub_radius,
                                plots=not no_plots, progress=progress)
-        except (*_USER_ERRORS, WindFieldError) as exc:
+        except _USER_ERRORS as exc:
             _fail(exc)
     hub = study.field.u[:, int(np.argmin(np.abs(study.field.z - hub_height))),
                         int(np.argmin(np.abs(study.field.y))), 0]
@@ -383,13 +378,12 @@ def wind(mean_speed, turbulence_intensity, turbulence_class, duration, dt, seed,
 def control(turbine_name, plot_gains, pitch_omega, pitch_zeta, torque_omega, torque_zeta, out_dir) -> None:
     """Controller schedule and gains (Eqs. 16-20, 29, 31); writes control_gains.csv."""
     from fowtsim.cases.control_study import gain_study
-    from fowtsim.control.schedule import ControlError
     from fowtsim.io.turbines import load_turbine
 
     try:
         files = gain_study(load_turbine(turbine_name), out_dir, plots=plot_gains,
                            pitch_tuning=(pitch_omega, pitch_zeta), torque_tuning=(torque_omega, torque_zeta))
-    except (*_USER_ERRORS, ControlError) as exc:
+    except _USER_ERRORS as exc:
         _fail(exc)
     for f in files:
         click.echo(f"wrote {f}")

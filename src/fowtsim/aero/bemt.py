@@ -115,15 +115,13 @@ def _loss_factor(c_tip, c_hub, abs_sin_phi):
 
 
 @njit
-def _evaluate(phi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row, alpha0,
-              inv_dalpha):
+def _evaluate(phi, vx, vy, theta, sigma_p, c_tip, c_hub, polars):
     """Residual of Eq. (3) at ``phi`` with the induction, coefficients and loss factor.
 
     Returns (residual, a, a', cn, ct, F, alpha, u, v); u, v are the axial and tangential
     induced velocities, the only induction defined when Vx or Vy is zero.
     """
-    return _evaluate_sc(phi, math.sin(phi), math.cos(phi), vx, vy, theta, sigma_p, c_tip, c_hub,
-                        cl_table, cd_table, row, alpha0, inv_dalpha)
+    return _evaluate_sc(phi, math.sin(phi), math.cos(phi), vx, vy, theta, sigma_p, c_tip, c_hub, polars)
 
 
 @njit(inline="always")
@@ -144,16 +142,15 @@ def _asin_small(x):
 
 
 @njit(inline="always")
-def _evaluate_sc(phi, sphi, cphi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
-                 alpha0, inv_dalpha):
+def _evaluate_sc(phi, sphi, cphi, vx, vy, theta, sigma_p, c_tip, c_hub, polars):
     """:func:`_evaluate` with sin(phi) and cos(phi) given (the warm iteration carries them)."""
     alpha = phi - theta
     if alpha > math.pi:
         alpha -= 2.0 * math.pi
     elif alpha < -math.pi:
         alpha += 2.0 * math.pi
-    cl = uniform_lookup(cl_table, row, alpha0, inv_dalpha, alpha)
-    cd = uniform_lookup(cd_table, row, alpha0, inv_dalpha, alpha)
+    cl = uniform_lookup(polars.cl, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
+    cd = uniform_lookup(polars.cd, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
     cn = cl * cphi + cd * sphi
     ct = cl * sphi - cd * cphi
     F = _loss_factor(c_tip, c_hub, abs(sphi))
@@ -200,14 +197,14 @@ def _evaluate_sc(phi, sphi, cphi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table
 
 
 @njit
-def _residual(phi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row, alpha0,
-              inv_dalpha):
-    return _evaluate(phi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
-                     alpha0, inv_dalpha)[0]
+def _residual(phi, vx, vy, theta, sigma_p, c_tip, c_hub, polars):
+    return _evaluate(phi, vx, vy, theta, sigma_p, c_tip, c_hub, polars)[0]
 
 
 @njit
-def _store(out, phi, sphi, cphi, vx, vy, a, ap, cn, ct, F, alpha, u, v):
+def _store(out, phi, sphi, cphi, vx, vy, evaluated):
+    """Write the solution at ``phi`` (``evaluated``: what :func:`_evaluate` returns there)."""
+    _, a, ap, cn, ct, F, alpha, u, v = evaluated
     ux = vx - u
     uy = vy + v
     out[OUT_PHI] = phi
@@ -223,8 +220,7 @@ def _store(out, phi, sphi, cphi, vx, vy, a, ap, cn, ct, F, alpha, u, v):
 
 
 @njit
-def _brent(xa, xb, fa, fb, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
-           alpha0, inv_dalpha):
+def _brent(xa, xb, fa, fb, vx, vy, theta, sigma_p, c_tip, c_hub, polars):
     """Brent's method on [xa, xb] with fa * fb <= 0. Returns (root, slope, n_evals)."""
     xc, fc = xa, fa
     d = xb - xa
@@ -272,8 +268,7 @@ def _brent(xa, xb, fa, fb, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_ta
             xb += d
         else:
             xb += tol if m > 0.0 else -tol
-        fb = _residual(xb, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
-                       alpha0, inv_dalpha)
+        fb = _residual(xb, vx, vy, theta, sigma_p, c_tip, c_hub, polars)
         n_eval += 1
         if xb != xa:
             slope = (fb - fa) / (xb - xa)
@@ -324,8 +319,7 @@ def _quadrant_order(vx, vy, theta):
 
 
 @njit
-def solve_sector_cold(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row, alpha0,
-                      inv_dalpha, out):
+def solve_sector_cold(vx, vy, theta, sigma_p, c_tip, c_hub, polars, out):
     """Solve one sector from scratch: bracket search over the quadrants, then Brent.
 
     Writes phi, alpha, a, a', W, Cn, Ct, F into ``out`` (zeros, F = 1, when Vx = Vy = 0:
@@ -342,21 +336,16 @@ def solve_sector_cold(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, 
         backward = (q == 1) if from90 else (q == 2 or q == 4)
         x0 = hi if backward else lo
         step = (lo - hi) / _N_SCAN if backward else (hi - lo) / _N_SCAN
-        f0 = _residual(x0, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
-                       alpha0, inv_dalpha)
+        f0 = _residual(x0, vx, vy, theta, sigma_p, c_tip, c_hub, polars)
         n_eval += 1
         for _ in range(_N_SCAN):
             x1 = x0 + step
-            f1 = _residual(x1, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
-                           alpha0, inv_dalpha)
+            f1 = _residual(x1, vx, vy, theta, sigma_p, c_tip, c_hub, polars)
             n_eval += 1
             if (f0 > 0.0) != (f1 > 0.0) or f1 == 0.0:
-                phi, slope, nb = _brent(x0, x1, f0, f1, vx, vy, theta, sigma_p, c_tip, c_hub,
-                                        cl_table, cd_table, row, alpha0, inv_dalpha)
-                res, a, ap, cn, ct, F, alpha, u, v = _evaluate(
-                    phi, vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
-                    alpha0, inv_dalpha)
-                _store(out, phi, math.sin(phi), math.cos(phi), vx, vy, a, ap, cn, ct, F, alpha, u, v)
+                phi, slope, nb = _brent(x0, x1, f0, f1, vx, vy, theta, sigma_p, c_tip, c_hub, polars)
+                evaluated = _evaluate(phi, vx, vy, theta, sigma_p, c_tip, c_hub, polars)
+                _store(out, phi, math.sin(phi), math.cos(phi), vx, vy, evaluated)
                 return slope, n_eval + nb + 1
             x0, f0 = x1, f1
     for k in range(N_OUT):
@@ -366,8 +355,7 @@ def solve_sector_cold(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, 
 
 
 @njit
-def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row, alpha0,
-                  inv_dalpha, phi_state, slope_state, warm, out, work):
+def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope_state, warm, out, work):
     """Solve all sectors of one radial station (same r, chord, theta; own inflow).
 
     Parameters
@@ -381,8 +369,8 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
         Local solidity B c / (2 pi r) [-].
     c_tip, c_hub : float
         Loss constants of the station (:func:`station_loss_constants`).
-    cl_table, cd_table, row, alpha0, inv_dalpha
-        Polar table (:class:`fowtsim.aero.polars.PolarTable`) and this station's row.
+    polars : StationPolars
+        The polar table and this station's row in it.
     phi_state, slope_state : (n,) float
         Previous roots and residual slopes; updated in place.
     warm : bool
@@ -426,8 +414,8 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
             work[j, _W_PHI] = phi0
             work[j, _W_SIN] = s0_
             work[j, _W_COS] = c0_
-            work[j, _W_RES] = _evaluate_sc(phi0, s0_, c0_, vx[j], vy[j], theta, sigma_p, c_tip,
-                                           c_hub, cl_table, cd_table, row, alpha0, inv_dalpha)[0]
+            work[j, _W_RES] = _evaluate_sc(phi0, s0_, c0_, vx[j], vy[j], theta, sigma_p, c_tip, c_hub,
+                                           polars)[0]
             work[j, _W_SLOPE] = s0
             work[j, _W_STATUS] = 0.0
             n_eval += 1
@@ -448,9 +436,8 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
                     s1, c1 = _rotate_small(work[j, _W_SIN], work[j, _W_COS], step)
                 else:
                     s1, c1 = math.sin(phi1), math.cos(phi1)
-                res, a, ap, cn, ct, F, alpha, u, v = _evaluate_sc(
-                    phi1, s1, c1, vx[j], vy[j], theta, sigma_p, c_tip, c_hub, cl_table, cd_table,
-                    row, alpha0, inv_dalpha)
+                evaluated = _evaluate_sc(phi1, s1, c1, vx[j], vy[j], theta, sigma_p, c_tip, c_hub, polars)
+                res = evaluated[0]
                 n_eval += 1
                 if res == f0:
                     work[j, _W_STATUS] = -1.0
@@ -460,7 +447,7 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
                     if abs(res) > _ACCEPT_RESIDUAL:
                         work[j, _W_STATUS] = -1.0
                         continue
-                    _store(out[j], phi1, s1, c1, vx[j], vy[j], a, ap, cn, ct, F, alpha, u, v)
+                    _store(out[j], phi1, s1, c1, vx[j], vy[j], evaluated)
                     phi_state[j] = phi1
                     slope_state[j] = slope
                     work[j, _W_STATUS] = 1.0
@@ -476,8 +463,7 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, cl_table, cd_table, row,
     for j in range(n):
         if work[j, _W_STATUS] == 1.0:
             continue
-        slope, ne = solve_sector_cold(vx[j], vy[j], theta, sigma_p, c_tip, c_hub, cl_table,
-                                      cd_table, row, alpha0, inv_dalpha, out[j])
+        slope, ne = solve_sector_cold(vx[j], vy[j], theta, sigma_p, c_tip, c_hub, polars, out[j])
         if out[j, OUT_W] > 0.0:
             phi_state[j] = out[j, OUT_PHI]
             slope_state[j] = slope
@@ -500,6 +486,5 @@ def solve_sectors(vx, vy, theta: float, sigma_p: float, c_tip: float, c_hub: flo
     out = np.zeros((n, N_OUT)) if previous is None else np.array(previous, float)
     work = np.zeros((n, N_WORK))
     n_eval = solve_station(vx, vy, float(theta), float(sigma_p), float(c_tip), float(c_hub),
-                           table.cl, table.cd, int(row), table.alpha0, table.inv_dalpha,
-                           phi_state, slope_state, warm, out, work)
+                           table.station(int(row)), phi_state, slope_state, warm, out, work)
     return out, phi_state, slope_state, n_eval

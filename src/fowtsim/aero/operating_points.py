@@ -23,6 +23,7 @@ import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from fowtsim.aero.steady import SteadyRotor
+from fowtsim.errors import ModelError
 from fowtsim.model.turbine import Turbine
 
 # finite-difference steps of the sensitivities: rotor speed relative, pitch [rad], wind [m/s]
@@ -147,7 +148,7 @@ class OperatingSchedule:
                            low, self.omega_rated, xtol=1e-9)
             return "3", float(omega), self.pitch_min
         if self._torque(v, omega, self.pitch_max) > self.tau_rated:
-            raise ValueError(f"wind speed {v} m/s: even the maximum pitch "
+            raise ModelError(f"wind speed {v} m/s: even the maximum pitch "
                              f"{np.rad2deg(self.pitch_max):.1f} deg cannot hold rated torque")
         pitch = brentq(lambda b: self._torque(v, omega, b) - self.tau_rated,
                        self.pitch_min, self.pitch_max, xtol=1e-9)

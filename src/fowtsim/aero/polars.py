@@ -8,6 +8,7 @@ blade is done here, once, not in the time loop.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -15,6 +16,16 @@ from fowtsim._numerics import uniform_grid
 from fowtsim.model.rotor import Airfoil, Blade
 
 DEFAULT_ALPHA_STEP_DEG = 0.25
+
+
+class StationPolars(NamedTuple):
+    """One station's polars as the BEMT kernel reads them (:meth:`PolarTable.station`)."""
+
+    cl: np.ndarray     # (n_station, n_alpha) lift coefficients of every station [-]
+    cd: np.ndarray     # (n_station, n_alpha) drag coefficients [-]
+    row: int           # this station's row
+    alpha0: float      # first angle of the grid [rad]
+    inv_dalpha: float  # inverse grid step [1/rad]
 
 
 @dataclass(frozen=True)
@@ -34,6 +45,9 @@ class PolarTable:
     inv_dalpha: float
     cl: np.ndarray
     cd: np.ndarray
+
+    def station(self, row: int) -> StationPolars:
+        return StationPolars(self.cl, self.cd, int(row), float(self.alpha0), float(self.inv_dalpha))
 
     @property
     def alpha(self) -> np.ndarray:

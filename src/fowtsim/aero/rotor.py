@@ -20,17 +20,48 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
 from fowtsim._numerics import njit
 from fowtsim._numerics.wrench import add_force
 from fowtsim.aero import bemt
-from fowtsim.aero.polars import DEFAULT_ALPHA_STEP_DEG, PolarTable, tabulate_polars
+from fowtsim.aero.polars import DEFAULT_ALPHA_STEP_DEG, PolarTable, StationPolars, tabulate_polars
 from fowtsim.model.rotor import ModelError, Rotor
 
 # hub loads in the shaft frame
 HUB_FX, HUB_FY, HUB_FZ, HUB_MX, HUB_MY, HUB_MZ = range(6)
+
+
+class DiskArrays(NamedTuple):
+    """The disk as :func:`disk_loads_kernel` reads it (:meth:`RotorDisk.arrays`)."""
+
+    r: np.ndarray         # (N_r,) sector mid-radius from the apex along the blade [m]
+    dr: float             # radial width [m]
+    chord: np.ndarray     # (N_r,) chord [m]
+    twist: np.ndarray     # (N_r,) twist [rad]
+    sigma_p: np.ndarray   # (N_r,) local solidity B c / (2 pi r) [-]
+    c_tip: np.ndarray     # (N_r,) Prandtl tip-loss constants (inf: no loss)
+    c_hub: np.ndarray     # (N_r,) hub-loss constants
+    e_n: np.ndarray       # (N_theta, 3) normal of the coned surface, shaft frame
+    e_t: np.ndarray       # (N_theta, 3) direction of blade motion
+    e_s: np.ndarray       # (N_theta, 3) along the coned blade
+    n_blades: float       # number of blades B
+    rho: float            # air density [kg/m^3]
+    cl: np.ndarray        # (N_r, n_alpha) lift per station on the uniform alpha grid
+    cd: np.ndarray        # (N_r, n_alpha) drag per station
+    alpha0: float         # first angle of the grid [rad]
+    inv_dalpha: float     # inverse grid step [1/rad]
+
+
+class BemtMemory(NamedTuple):
+    """What the BEMT keeps between solves and its scratch (:meth:`BemtState.memory`)."""
+
+    phi: np.ndarray       # (N_r, N_theta) previous inflow angles [rad], updated in place
+    slope: np.ndarray     # (N_r, N_theta) residual slopes at those roots
+    sectors: np.ndarray   # (N_r, N_theta, N_OUT) per-sector solutions (previous on entry)
+    work: np.ndarray      # (N_theta, N_WORK + 2) scratch
 
 
 @dataclass(frozen=True)
@@ -99,6 +130,12 @@ class RotorDisk:
                    polars=tabulate_polars(blade, span + blade.span[0], alpha_step_deg),
                    c_tip=np.array([c[0] for c in losses]), c_hub=np.array([c[1] for c in losses]))
 
+    def arrays(self) -> DiskArrays:
+        rotor, p = self.rotor, self.polars
+        return DiskArrays(self.r, float(self.dr), self.chord, self.twist, self.sigma_p, self.c_tip, self.c_hub,
+                          self.e_n, self.e_t, self.e_s, float(rotor.n_blades), float(rotor.air_density),
+                          p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha))
+
     def sector_positions(self) -> np.ndarray:
         """Sector mid-points relative to the apex in the shaft frame, (N_r, N_theta, 3) [m]."""
         return self.r[:, None, None] * self.e_s[None, :, :]
@@ -115,6 +152,9 @@ class BemtState:
     sectors: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, bemt.N_OUT)))
     work: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
 
+    def memory(self) -> BemtMemory:
+        return BemtMemory(self.phi, self.slope, self.sectors, self.work)
+
     @classmethod
     def empty(cls, disk: RotorDisk) -> "BemtState":
         shape = (disk.n_radial, disk.n_azimuth)
@@ -123,9 +163,7 @@ class BemtState:
 
 
 @njit
-def disk_loads_kernel(wind, omega, pitch, r, dr, chord, twist, sigma_p, c_tip, c_hub,
-                      e_n, e_t, e_s, n_blades, rho, cl_table, cd_table, alpha0, inv_dalpha,
-                      phi_state, slope_state, warm, sectors, work, hub):
+def disk_loads_kernel(wind, omega, pitch, disk, memory, warm, hub):
     """BEMT over all sectors and the sum of their loads about the apex (Eqs. 5-6).
 
     Parameters
@@ -133,14 +171,15 @@ def disk_loads_kernel(wind, omega, pitch, r, dr, chord, twist, sigma_p, c_tip, c
     wind : (N_r, N_theta, 3) relative inflow (wind minus structural velocity of the
         sector point, without rotation) in the shaft frame [m/s].
     omega, pitch : rotor speed [rad/s], collective blade pitch [rad].
-    c_tip, c_hub : (N_r,) loss constants of the stations.
-    phi_state, slope_state : (N_r, N_theta) warm-start memory, updated in place.
-    sectors : (N_r, N_theta, N_OUT) per-sector solution (previous one on entry).
-    work : (N_theta, N_WORK + 2) scratch space.
+    disk : :class:`DiskArrays`.
+    memory : :class:`BemtMemory`, warm-start memory and sector solutions, updated.
+    warm : start from the previous solution.
     hub : (6,) Fx, Fy, Fz, Mx, My, Mz about the apex in the shaft frame [N, N m], written.
 
     Returns the total number of residual evaluations.
     """
+    r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s, n_blades, rho, cl, cd, alpha0, inv_dalpha = disk
+    phi_state, slope_state, sectors, work = memory
     n_r = r.shape[0]
     n_t = e_n.shape[0]
     for k in range(6):
@@ -158,7 +197,7 @@ def disk_loads_kernel(wind, omega, pitch, r, dr, chord, twist, sigma_p, c_tip, c
             vx[j] = wx * e_n[j, 0] + wy * e_n[j, 1] + wz * e_n[j, 2]
             vy[j] = omega * ri * cos_cone - (wx * e_t[j, 0] + wy * e_t[j, 1] + wz * e_t[j, 2])
         n_eval += bemt.solve_station(vx, vy, twist[i] + pitch, sigma_p[i], c_tip[i], c_hub[i],
-                                     cl_table, cd_table, i, alpha0, inv_dalpha, phi_state[i],
+                                     StationPolars(cl, cd, i, alpha0, inv_dalpha), phi_state[i],
                                      slope_state[i], warm, sectors[i], scratch)
         q_c = 0.5 * rho * chord[i] * scale
         for j in range(n_t):
@@ -191,12 +230,7 @@ def disk_loads(disk: RotorDisk, wind: np.ndarray, omega: float, pitch: float,
     if state is None:
         state = BemtState.empty(disk)
     hub = np.zeros(6)
-    rotor = disk.rotor
-    state.n_evals = disk_loads_kernel(
-        wind, float(omega), float(pitch), disk.r, disk.dr, disk.chord, disk.twist,
-        disk.sigma_p, disk.c_tip, disk.c_hub, disk.e_n, disk.e_t, disk.e_s,
-        float(rotor.n_blades), rotor.air_density, disk.polars.cl, disk.polars.cd,
-        disk.polars.alpha0, disk.polars.inv_dalpha, state.phi, state.slope, state.warm,
-        state.sectors, state.work, hub)
+    state.n_evals = disk_loads_kernel(wind, float(omega), float(pitch), disk.arrays(), state.memory(),
+                                      state.warm, hub)
     state.warm = True
     return hub

@@ -12,6 +12,7 @@ import xarray as xr
 from fowtsim.cases.platform_runs import finish_run
 from fowtsim.cases.schema import FixedTurbineCase
 from fowtsim.cases.turbine_setup import build_controller, build_wind, initial_operating_point, turbine_schedule
+from fowtsim.errors import ModelError
 from fowtsim.io.errors import InputFileError
 from fowtsim.io.tables import write_csv
 from fowtsim.io.turbines import load_turbine
@@ -38,7 +39,7 @@ def run_fixed_case(case: FixedTurbineCase, out_dir: str | Path | None = None,
     try:
         controller = build_controller(case.control, case.dt, turbine, cs, source)
         sim = FixedTurbine(turbine, disk, wind, controller, case.dt, case.control.wind_signal)
-    except ValueError as exc:
+    except ModelError as exc:
         raise InputFileError(source, str(exc)) from None
     mean = case.wind.mean if case.wind.mean is not None else float(wind.propagation_speed)
     op = initial_operating_point(schedule, turbine, mean)

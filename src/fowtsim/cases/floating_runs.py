@@ -16,6 +16,7 @@ import xarray as xr
 from fowtsim.cases.platform_runs import _external_series, build_platform, build_waves, finish_run, save_partial
 from fowtsim.cases.schema import FloatingTurbineCase
 from fowtsim.cases.turbine_setup import build_controller, build_wind, initial_operating_point, turbine_schedule
+from fowtsim.errors import ModelError
 from fowtsim.io.errors import InputFileError
 from fowtsim.io.tables import write_csv
 from fowtsim.io.turbines import load_turbine
@@ -50,7 +51,7 @@ def build_floating(case: FloatingTurbineCase, source: Path | None = None) -> tup
         controller = build_controller(case.control, dt, turbine, cs, source)
         sim = FloatingTurbine(turbine, model, disk, wind, controller, case.control.wind_signal,
                               thrust_ramp=case.thrust_ramp, moordyn_dt=case.mooring.moordyn_dt)
-    except ValueError as exc:
+    except ModelError as exc:
         raise InputFileError(source, str(exc)) from None
     mean = case.wind.mean if case.wind.mean is not None else float(wind.propagation_speed)
     return sim, initial_operating_point(schedule, turbine, mean)

@@ -14,6 +14,7 @@ import numpy as np
 import xarray as xr
 
 from fowtsim.cases.schema import PlatformCase
+from fowtsim.errors import ModelError
 from fowtsim.io.errors import InputFileError
 from fowtsim.io.platforms import DEFAULT_PLATFORM, load_platform, paper_table1_mass
 from fowtsim.io.tables import atomic_path, write_csv
@@ -125,7 +126,7 @@ def run_platform_case(case: PlatformCase, out_dir: str | Path | None = None,
                                     radiation_memory=case.hydro.radiation_memory,
                                     strip_length=case.hydro.strip_length, mass=mass,
                                     wave_ramp=case.waves.ramp)
-    except ValueError as exc:
+    except ModelError as exc:
         raise InputFileError(source, str(exc)) from None
     external = _external_series(case, model.n_steps, dt)
     q_eq = static_equilibrium(model)

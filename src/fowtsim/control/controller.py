@@ -22,6 +22,9 @@ Strategies differ only in their parameters (see :mod:`fowtsim.control.strategies
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
+
+import numpy as np
 
 from fowtsim._numerics import njit
 
@@ -35,6 +38,15 @@ N_STATE = 7
 N_PARAM = 14
 SWITCH_HALF_WIDTH = 0.5  # m/s around rated wind
 LEAK_TIME = 5.0          # s, decay of the inactive integrator
+
+
+class ControllerArrays(NamedTuple):
+    """The compiled controller's data (:meth:`fowtsim.control.strategies.PaperController.packed`)."""
+
+    grid: np.ndarray   # (n,) operating-point wind speeds of the schedule [m/s], increasing
+    table: np.ndarray  # (N_ROWS, n) the schedule's rows R_* over the grid (SI units)
+    param: np.ndarray  # (N_PARAM,) the parameters P_*
+    state: np.ndarray  # (N_STATE,) filters, integrators and actuator states S_*, updated
 
 
 @njit
@@ -61,9 +73,11 @@ N_ROWS = 9
 
 
 @njit
-def controller_step(omega, wind, x_hub_dot, grid, table, param, state, out):
-    """Advance the controller by one period; writes (pitch [rad], torque [N m], V_op,
-    Omega_ref) into ``out`` (4,) and updates ``state`` (N_STATE,)."""
+def controller_step(omega, wind, x_hub_dot, controller, out):
+    """Advance the controller (:class:`ControllerArrays`) by one period from the rotor speed
+    [rad/s], the wind signal [m/s] and the hub fore-aft velocity [m/s]; writes (pitch
+    [rad], torque [N m], V_op, Omega_ref) into ``out`` (4,) and updates its state."""
+    grid, table, param, state = controller
     dt = param[P_DT]
     if state[S_READY] == 0.0:
         state[S_WIND] = wind

@@ -33,6 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from fowtsim.control.schedule import ControlError
+from fowtsim.errors import DependencyError, SimulationError
 
 ROSCO_INSTALL = "pip install --no-deps rosco==2.10.6"
 _AVR_SIZE = 500
@@ -43,10 +44,10 @@ def rosco_library() -> Path:
     """``rosco/lib/libdiscon.so`` of the installed rosco package."""
     spec = importlib.util.find_spec("rosco")
     if spec is None or not spec.submodule_search_locations:
-        raise ControlError(f"the rosco package is not installed: run `{ROSCO_INSTALL}`")
+        raise DependencyError(f"the rosco package is not installed: run `{ROSCO_INSTALL}`")
     lib = Path(list(spec.submodule_search_locations)[0]) / "lib" / "libdiscon.so"
     if not lib.is_file():
-        raise ControlError(f"{lib} not found: reinstall with `{ROSCO_INSTALL}`")
+        raise DependencyError(f"{lib} not found: reinstall with `{ROSCO_INSTALL}`")
     return lib
 
 
@@ -140,7 +141,7 @@ class RoscoController:
         self._fn(a.ctypes.data_as(ctypes.POINTER(ctypes.c_float)), ctypes.byref(self._fail),
                  self._infile, self._outname, self._msg)
         if self._fail.value < 0:
-            raise ControlError(f"ROSCO failed at t = {time:.3f} s: {self._msg.value.decode(errors='replace').strip()}")
+            raise SimulationError(f"ROSCO failed at t = {time:.3f} s: {self._msg.value.decode(errors='replace').strip()}")
 
     def reset(self, time: float, rotor_speed: float, pitch: float, torque: float) -> None:
         self.avr[:] = 0.0

@@ -151,9 +151,8 @@ class PaperController:
             self.state[kernel.S_PITCH] = pitch
         if torque is not None:
             self.state[kernel.S_TORQUE] = torque
-        kernel.controller_step(rotor_speed, wind_speed, hub_velocity, self.grid, self.table, self.param,
-                               self.state, self.out)
+        kernel.controller_step(rotor_speed, wind_speed, hub_velocity, self.packed(), self.out)
         return float(self.out[0]), float(self.out[1])
 
-    def packed(self) -> tuple:
-        return self.grid, self.table, self.param, self.state
+    def packed(self) -> kernel.ControllerArrays:
+        return kernel.ControllerArrays(self.grid, self.table, self.param, self.state)

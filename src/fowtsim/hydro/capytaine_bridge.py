@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from fowtsim._numerics.jit import cache_root
+from fowtsim.errors import DependencyError, ModelError
 from fowtsim.model.platform import Member
 
 log = logging.getLogger(__name__)
@@ -40,7 +41,7 @@ def _capytaine():
     try:
         import capytaine
     except ImportError:  # pragma: no cover - environment dependent
-        raise RuntimeError(f"computing a hydrodynamic database needs capytaine: run `{CAPYTAINE_INSTALL}`") from None
+        raise DependencyError(f"computing a hydrodynamic database needs capytaine: run `{CAPYTAINE_INSTALL}`") from None
     return capytaine
 
 
@@ -178,7 +179,7 @@ def platform_mesh(members: tuple[Member, ...], panel_size: float = 2.0):
     cpt = _capytaine()
     submerged = [m for m in members if min(m.end_a[2], m.end_b[2]) < 0.0]
     if not submerged:
-        raise ValueError("no member reaches below the still-water level: nothing to mesh")
+        raise ModelError("no member reaches below the still-water level: nothing to mesh")
     extended = []
     for m in submerged:
         a, b, joined = _joined_ends(m, [o for o in submerged if o is not m])

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from fowtsim.errors import InputError
 
-class InputFileError(ValueError):
+
+class InputFileError(InputError):
     """An input file is missing, truncated or holds a value that cannot be used.
 
     The message always names the file and, where there is one, the key.

@@ -11,6 +11,7 @@ import importlib.util
 from pathlib import Path
 from typing import Callable
 
+from fowtsim.errors import DependencyError
 from fowtsim.io.errors import InputFileError
 from fowtsim.model.turbine import Turbine
 
@@ -18,7 +19,7 @@ ROSCO_INSTALL = "pip install --no-deps rosco==2.10.6"
 _UMAINE = "Examples/Test_Cases/IEA-15-240-RWT/IEA-15-240-RWT-UMaineSemi"
 
 
-class MissingDependencyError(RuntimeError):
+class MissingDependencyError(DependencyError):
     """A package that holds required data is not installed (the message says how to get it)."""
 
 

@@ -10,9 +10,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from fowtsim.errors import ModelError
 
-class ModelError(ValueError):
-    """Model data that cannot describe a physical turbine (names what is wrong)."""
+__all__ = ["ModelError"]  # re-exported: the model layer's error is the family's
 
 
 def _as_1d(name: str, values, owner: str) -> np.ndarray:

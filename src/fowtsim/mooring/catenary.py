@@ -26,6 +26,7 @@ import math
 import numpy as np
 
 from fowtsim._numerics import njit
+from fowtsim.errors import SimulationError
 
 MAX_ITERATIONS = 100
 TOLERANCE = 1e-10  # on the residual, relative to the line length
@@ -125,5 +126,5 @@ def catenary(xf: float, zf: float, length: float, ea: float, w: float,
     h, v, it = solve_catenary(float(xf), float(zf), float(length), float(ea), float(w),
                               float(seabed_friction), -1.0, 0.0, np.empty(6))
     if it < 0:
-        raise RuntimeError(f"catenary did not converge for X_F={xf} m, Z_F={zf} m")
+        raise SimulationError(f"catenary did not converge for X_F={xf} m, Z_F={zf} m")
     return h, v

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fowtsim.errors import DependencyError, ModelError
 from fowtsim.model.platform import MooringSystem
 
 MOORDYN_INSTALL = "pip install moordyn"
@@ -101,7 +102,7 @@ class MoorDynMooring:
         try:
             import moordyn
         except ImportError:  # pragma: no cover - depends on the environment
-            raise RuntimeError(f"the dynamic mooring needs the moordyn package: run `{MOORDYN_INSTALL}`") from None
+            raise DependencyError(f"the dynamic mooring needs the moordyn package: run `{MOORDYN_INSTALL}`") from None
         self._md = moordyn
         self._tmp = None
         if work_dir is None:
@@ -120,7 +121,7 @@ class MoorDynMooring:
         with _quiet_stdout():
             self._system = md.Create(str(self.input_file))
             if md.NCoupledDOF(self._system) != 6:
-                raise RuntimeError(f"MoorDyn file {self.input_file} did not give one coupled body")
+                raise ModelError(f"MoorDyn file {self.input_file} did not give one coupled body")
             md.Init(self._system, list(map(float, q)), list(map(float, np.zeros(6) if v is None else v)))
         return self.loads()
 

@@ -10,6 +10,7 @@ import numpy as np
 
 from fowtsim._numerics import njit, rotation_xyz
 from fowtsim._numerics.wrench import add_force
+from fowtsim.errors import ModelError, SimulationError
 from fowtsim.model.platform import MooringSystem
 from fowtsim.mooring.catenary import solve_catenary
 
@@ -38,7 +39,7 @@ class QuasiStaticLines:
             t = line.line_type
             w = t.wet_weight(water_density, gravity)
             if w <= 0:
-                raise ValueError(f"mooring line type {t.name} floats (wet weight {w:.1f} N/m): "
+                raise ModelError(f"mooring line type {t.name} floats (wet weight {w:.1f} N/m): "
                                  "a catenary needs a sinking line")
             props.append([line.unstretched_length, t.axial_stiffness, w, t.seabed_friction])
         return QuasiStaticLines(
@@ -60,7 +61,7 @@ class QuasiStaticLines:
         ok = mooring_force(np.asarray(q, float), rot, self.anchor, self.fairlead, self.properties,
                            self.warm_start(), tension, np.empty(6), out)
         if not ok:
-            raise RuntimeError(f"a mooring line did not converge at pose {q}")
+            raise SimulationError(f"a mooring line did not converge at pose {q}")
         return out, tension
 
 

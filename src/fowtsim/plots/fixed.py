@@ -18,7 +18,8 @@ def plot_fixed_series(ds, path: str | Path, title: str = "") -> Path:
     ax = axes[0, 0]
     ax.plot(t, ds.Wind1VelX.values, lw=0.6, label="HHwind")
     ax.plot(t, ds.RAwind.values, lw=1.0, label="RAwind")
-    ax.plot(t, ds.WindOp.values, lw=1.0, label="controller signal")
+    if np.isfinite(ds.WindOp.values).any():  # the paper's controller; NaN for the others
+        ax.plot(t, ds.WindOp.values, lw=1.0, label="operating point")
     ax.set_ylabel("wind [m/s]")
     ax.legend(fontsize=7)
     channel_panels(axes.flat[1:], ds, ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust"))

@@ -10,12 +10,13 @@ import xarray as xr
 from scipy.optimize import root
 
 from fowtsim._numerics import rotation_xyz
+from fowtsim.errors import ModelError, SimulationError
 from fowtsim.hydro.hydrostatics import additional_matrix_force, hydrostatic_gravity_force
 from fowtsim.model.platform import DOF_NAMES, Platform
 from fowtsim.mooring.quasistatic import QuasiStaticLines
 from fowtsim.post.decay import decay_period_damping
 from fowtsim.sim.platform import PlatformIntegrator, PlatformModel, SimulationUnstable
-from fowtsim.sim.state import PLATFORM_CHANNELS
+from fowtsim.sim.state import PLATFORM_CHANNELS, WAVE_CHANNEL, channel_variables, fairlead_channels
 from fowtsim.waves.realisation import WaveRealisation
 
 PROGRESS_CHUNK = 5000  # steps per call of the compiled loop when reporting progress
@@ -29,10 +30,9 @@ def static_loads(model: PlatformModel, q: np.ndarray, external: np.ndarray | Non
     out = np.zeros(6) if external is None else np.array(external, float)
     rot = np.empty((3, 3))
     rotation_xyz(q[3], q[4], q[5], rot)
-    body = model.body
-    hydrostatic_gravity_force(q, rot, body[0], body[1], body[2], body[3], body[4], out)
-    e = model.extra
-    additional_matrix_force(q, np.zeros(6), e[0], e[1], e[2], e[3], out)
+    b, e = model.body, model.extra
+    hydrostatic_gravity_force(q, rot, b.stiffness, b.buoyancy, b.center_of_buoyancy, b.weight, b.center_of_mass, out)
+    additional_matrix_force(q, np.zeros(6), e.preload, e.stiffness, e.linear_damping, e.quadratic_damping, out)
     lines = model.lines if lines is None else lines
     if lines.n_lines:
         out += lines.loads(q)[0]
@@ -50,7 +50,7 @@ def static_equilibrium(model: PlatformModel, external: np.ndarray | None = None)
     sol = root(lambda q: static_loads(model, q, external, lines) / scale, np.zeros(6), method="hybr",
                options={"xtol": 1e-12})
     if not sol.success:
-        raise RuntimeError(f"static equilibrium not found: {sol.message}")
+        raise SimulationError(f"static equilibrium not found: {sol.message}")
     return sol.x
 
 
@@ -63,16 +63,10 @@ def platform_dataset(model: PlatformModel, states: np.ndarray, tensions: np.ndar
     """Platform channels of steps 0..n_done: motions, wave elevation, fairlead tensions;
     ``meta`` becomes the attributes."""
     t = np.arange(n_done + 1) * model.dt
-    data = {}
-    for ch in PLATFORM_CHANNELS:
-        data[ch.name] = (("time",), states[: n_done + 1, ch.index] * ch.scale,
-                         {"units": ch.units, "long_name": ch.long_name})
+    data = channel_variables(PLATFORM_CHANNELS, states, n_done + 1)
     elevation = model.waves.elevation_series(t.size, model.dt) * model.wave_scale[: t.size]
-    data["Wave1Elev"] = (("time",), elevation,
-                         {"units": "m", "long_name": "wave elevation at the platform reference point"})
-    for i in range(tensions.shape[1]):
-        data[f"FairTen{i + 1}"] = (("time",), tensions[: n_done + 1, i] / 1e3,
-                                   {"units": "kN", "long_name": f"fairlead tension, line {i + 1}"})
+    data.update(channel_variables((WAVE_CHANNEL,), elevation[:, None]))
+    data.update(channel_variables(fairlead_channels(tensions.shape[1]), tensions, n_done + 1))
     ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})})
     ds.attrs.update({k: (str(v) if not isinstance(v, (int, float)) else v) for k, v in meta.items()})
     return ds
@@ -116,7 +110,7 @@ def _run_with_moordyn(model, q0, v0, external_force, dt_mooring, progress, meta)
     from fowtsim.mooring.moordyn_bridge import MoorDynMooring
 
     if model.platform.mooring is None:
-        raise ValueError(f"platform {model.platform.name} has no mooring lines for MoorDyn")
+        raise ModelError(f"platform {model.platform.name} has no mooring lines for MoorDyn")
     n_steps = model.n_steps
     base = np.zeros((n_steps + 1, 6)) if external_force is None else \
         np.array(np.broadcast_to(external_force, (n_steps + 1, 6)), float)
@@ -155,7 +149,7 @@ def free_decay(platform: Platform, dof: str, amplitude: float, *, duration: floa
     Returns the time series and {dof, frequency_hz, period_s, damping_ratio, cycles}.
     """
     if dof not in DOF_NAMES:
-        raise ValueError(f"dof must be one of {DOF_NAMES}, got {dof!r}")
+        raise ModelError(f"dof must be one of {DOF_NAMES}, got {dof!r}")
     k = DOF_NAMES.index(dof)
     waves = WaveRealisation.still_water(platform.water_depth)
     model = PlatformModel.build(platform, waves, dt=dt, duration=duration, drag_model=drag_model,

@@ -28,93 +28,123 @@ from __future__ import annotations
 
 import time as _time
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import xarray as xr
 
 from fowtsim._numerics import njit
-from fowtsim.aero.rotor import BemtState, RotorDisk
+from fowtsim.aero.rotor import RotorDisk
 from fowtsim.aero.steady import shaft_to_inertial
 from fowtsim.control import controller as ck
 from fowtsim.control.strategies import PaperController
+from fowtsim.errors import ModelError, SimulationError
 from fowtsim.model.platform import DOF_NAMES
 from fowtsim.model.turbine import Turbine
 from fowtsim.sim.drivers import platform_dataset, static_equilibrium
 from fowtsim.sim.integrators import AB, AM, HISTORY, abm_correct, abm_predict, push_history
-from fowtsim.sim.platform import (RUNAWAY, PlatformModel, SimulationUnstable, _derivative,
-                                  platform_initial_loads, platform_loads, step_loads, wave_ramp_factor)
-from fowtsim.sim.rotor import ROTOR_CHANNELS as BASE_ROTOR_CHANNELS
-from fowtsim.sim.state import PLATFORM_CHANNELS
-from fowtsim.sim.rotor import (body_sector_points, check_wind_signal, disk_area_weights, rotor_aero_step,
-                               rotor_platform_loads, rotor_pose)
-from fowtsim.wind.field import WindField, sample_work
+from fowtsim.sim.platform import (RUNAWAY, LoadWork, PlatformModel, PlatformState, SimulationUnstable, _derivative,
+                                  platform_initial_loads, platform_loads, platform_state, step_loads,
+                                  wave_ramp_factor)
+from fowtsim.sim.rotor import (Drivetrain, body_sector_points, check_wind_signal, record_rotor, rotor_aero_step,
+                               rotor_arrays, rotor_platform_loads, rotor_pose)
+from fowtsim.sim.state import C_WIND_OP, FLOATING_ROTOR_CHANNELS as ROTOR_CHANNELS
+from fowtsim.sim.state import N_ROTOR_RECORD, N_TURBINE_STATE as N_STATE, OMEGA, PLATFORM_CHANNELS, ROTOR_LOAD_CHANNELS
+from fowtsim.sim.state import channel_variables
+from fowtsim.wind.field import WindField
 
-N_STATE = 13
-OMEGA = 12
 MAX_ROTOR_SPEED = 10.0  # rad/s: beyond this the rotor has run away
-
-ROTOR_CHANNELS = BASE_ROTOR_CHANNELS + (
-    ("HubTVxi", "m/s", "hub fore-aft velocity (Eq. 23)", 1.0),
-    ("RelWindX", "m/s", "relative wind at the hub, HHwind minus hub fore-aft velocity", 1.0),
-)
-C_OMEGA, C_PITCH, C_TORQUE, C_POWER, C_THRUST, C_AERO_TORQUE, C_HH, C_RA, C_WIND_OP, C_XDOT, C_REL = \
-    range(len(ROTOR_CHANNELS))
 
 STATUS_TEXT = {1: "non-finite or runaway platform state", 2: "a mooring line failed to converge",
                3: "rotor speed out of range (stalled or run away) or non-finite rotor loads"}
 
 
+class Forcing(NamedTuple):
+    """Loads given for every step."""
+
+    external: np.ndarray     # (n_steps + 1, 6) external load on the reference point [N, N m]
+    thrust_ramp: np.ndarray  # (n_steps + 1,) factor on the rotor's loads on the platform [-]
+
+
+class StepWork(NamedTuple):
+    """Work arrays of :func:`floating_step` (:func:`step_work`)."""
+
+    y_pred: np.ndarray       # (N_STATE,) predicted state
+    y_new: np.ndarray        # (N_STATE,) corrected state
+    f_pred: np.ndarray       # (N_STATE,) derivative at the prediction
+    f_new: np.ndarray        # (N_STATE,) derivative at the correction
+    held: np.ndarray         # (6,) loads held over the step (memory, excitation, external, rotor)
+    force: np.ndarray        # (6,) total load on the platform
+    rotor_force: np.ndarray  # (6,) the rotor's load on the platform
+    loads: LoadWork
+
+
+def step_work(n_lines: int) -> StepWork:
+    return StepWork(np.empty(N_STATE), np.empty(N_STATE), np.empty(N_STATE), np.empty(N_STATE), np.zeros(6),
+                    np.zeros(6), np.zeros(6), LoadWork(np.empty((3, 3)), np.empty(6), np.zeros(n_lines)))
+
+
+class Records(NamedTuple):
+    """The recorded channels, one row per step."""
+
+    y: np.ndarray        # (n_steps + 1, N_STATE) state
+    rotor: np.ndarray    # (n_steps + 1, N_ROTOR_RECORD) rotor record (fowtsim.sim.state.ROTOR_CHANNELS), SI
+    tension: np.ndarray  # (n_steps + 1, n_lines) fairlead tensions [N]
+
+
 @njit
-def floating_rotor(t, y, pitch, torque, scale, warm, pose, aero, aero_work, gear, rotor_force):
+def floating_rotor(t, y, pitch, torque, scale, warm, rotor, gear, rotor_force):
     """Rotor pose, inflow and BEMT for state y at time t; writes the rotor's loads on the
     platform ``rotor_force`` (6,) and returns (HHwind, RAwind, hub fore-aft velocity).
-    ``warm``: start the BEMT from the previous step's solution."""
-    body_points, apex_body, shaft_body, platform_rot, sector_xyz, sector_vel, hub_xyz, hub_vel, rot = pose
-    rotor_pose(y[:6], y[6:12], body_points, apex_body, shaft_body, platform_rot, sector_xyz, sector_vel,
-               hub_xyz, hub_vel, rot)
-    hh, ra = rotor_aero_step(t, y[OMEGA], pitch, *aero, warm, *aero_work)
-    hub = aero_work[-1]
-    rotor_platform_loads(hub, gear * torque, rot, hub_xyz, y[:6], scale, rotor_force)
-    return hh, ra, hub_vel[0]
+    ``warm``: start the BEMT from the previous step's solution; ``rotor``:
+    :class:`fowtsim.sim.rotor.RotorArrays`."""
+    kin = rotor.kinematics
+    rotor_pose(y[:6], y[6:12], rotor.geometry, kin)
+    hh, ra = rotor_aero_step(t, y[OMEGA], pitch, warm, rotor)
+    rotor_platform_loads(rotor.work.hub, gear * torque, kin.rot, kin.hub_xyz, y[:6], scale, rotor_force)
+    return hh, ra, kin.hub_vel[0]
 
 
 @njit
-def floating_step(n, dt, y, f_hist, n_hist, vel_hist, head, hv, pitch, torque, external, ramp, platform,
-                  pose, aero, aero_work, drive, scratch, rec_y, rec_rotor, rec_tension):
+def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, work, rec):
     """Advance the floating turbine from step n to n + 1 with the commands (pitch, torque)
-    held; records row n + 1. Returns (n_hist, head, status, HHwind, RAwind, hub fore-aft
-    velocity), status 0 ok, 1 platform runaway, 2 mooring failure, 3 rotor runaway."""
-    inv_mass, body, extra, exc, rad, drag, moor = platform
+    held; records row n + 1 into ``rec`` (:class:`Records`) and updates ``state``
+    (:class:`fowtsim.sim.platform.PlatformState`). Returns (status, HHwind, RAwind, hub
+    fore-aft velocity), status 0 ok, 1 platform runaway, 2 mooring failure, 3 rotor
+    runaway."""
+    y, f_hist, vel_hist, hv, counters = state
+    n_hist, head = counters[0], counters[1]
     inertia, gear, efficiency = drive
-    y_pred, y_new, f_pred, f_new, held, force, rotor_force, rot, work, tension = scratch
-    hub = aero_work[-1]
+    y_pred, y_new, f_pred, f_new, held, force, rotor_force, loads = work
+    tension = loads.tension
+    hub = rotor.work.hub
     t_next = (n + 1) * dt
     abm_predict(y, f_hist, n_hist, dt, AB, y_pred)
-    hh, ra, xdot = floating_rotor(t_next, y_pred, pitch, torque, ramp[n + 1], True, pose, aero, aero_work, gear,
+    hh, ra, xdot = floating_rotor(t_next, y_pred, pitch, torque, forcing.thrust_ramp[n + 1], True, rotor, gear,
                                   rotor_force)
+    external = forcing.external[n + 1]
     for i in range(6):
         rotor_force[i] += external[i]
-    step_loads(t_next, n + 1, y_pred, exc, rad, vel_hist, head, rotor_force, held)
+    step_loads(t_next, n + 1, y_pred, platform, vel_hist, head, rotor_force, held)
     omega_dot = (hub[3] - gear * torque) / inertia
-    ok = platform_loads(n + 1, y_pred[:12], body, extra, rad, drag, moor, held, hv, tension, rot, work, force)
-    _derivative(y_pred, force, inv_mass, f_pred)
+    ok = platform_loads(n + 1, y_pred, platform, held, hv, loads, force)
+    _derivative(y_pred, force, platform.inv_mass, f_pred)
     f_pred[OMEGA] = omega_dot
     abm_correct(y, f_pred, f_hist, n_hist, dt, AM, y_new)
-    ok = ok and platform_loads(n + 1, y_new[:12], body, extra, rad, drag, moor, held, hv, tension, rot, work,
-                               force)
-    _derivative(y_new, force, inv_mass, f_new)
+    ok = ok and platform_loads(n + 1, y_new, platform, held, hv, loads, force)
+    _derivative(y_new, force, platform.inv_mass, f_new)
     f_new[OMEGA] = omega_dot
     push_history(f_hist, f_new)
-    n_hist = min(n_hist + 1, HISTORY)
+    counters[0] = min(n_hist + 1, HISTORY)
     for i in range(N_STATE):
         y[i] = y_new[i]
     n_lags = vel_hist.shape[0]
     for i in range(6):
         vel_hist[head, i] = y[6 + i]
-    head = (head + 1) % n_lags
-    _record(n + 1, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_y, rec_rotor)
+    counters[1] = (head + 1) % n_lags
+    _record(n + 1, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec)
     for i in range(tension.size):
-        rec_tension[n + 1, i] = tension[i]
+        rec.tension[n + 1, i] = tension[i]
     status = 0
     for i in range(6):
         if not (abs(y[i]) < RUNAWAY[i]) or not np.isfinite(y[6 + i]):
@@ -123,70 +153,54 @@ def floating_step(n, dt, y, f_hist, n_hist, vel_hist, head, hv, pitch, torque, e
         status = 2
     if status == 0 and (not np.isfinite(hub[3]) or not (0.0 < y[OMEGA] < MAX_ROTOR_SPEED)):
         status = 3
-    return n_hist, head, status, hh, ra, xdot
+    return status, hh, ra, xdot
 
 
 @njit
-def _record(k, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_y, rec_rotor):
+def _record(k, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec):
     for i in range(N_STATE):
-        rec_y[k, i] = y[i]
-    _record_rotor(k, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_rotor)
+        rec.y[k, i] = y[i]
+    record_rotor(k, y[OMEGA], pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec.rotor)
 
 
 @njit
-def _record_rotor(k, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_rotor):
-    rec_rotor[k, C_OMEGA] = y[OMEGA]
-    rec_rotor[k, C_PITCH] = pitch
-    rec_rotor[k, C_TORQUE] = torque
-    rec_rotor[k, C_POWER] = efficiency * torque * gear * y[OMEGA]
-    rec_rotor[k, C_THRUST] = hub[0]
-    rec_rotor[k, C_AERO_TORQUE] = hub[3]
-    rec_rotor[k, C_HH] = hh
-    rec_rotor[k, C_RA] = ra
-    rec_rotor[k, C_XDOT] = xdot
-    rec_rotor[k, C_REL] = hh - xdot
-
-
-@njit
-def floating_loop(first, last, dt, y, f_hist, n_hist, vel_hist, head, hv, external, ramp, platform, pose,
-                  aero, aero_work, drive, scratch, rec_y, rec_rotor, rec_tension, hub_signal_weight, grid,
-                  table, param, cstate):
-    """Steps first -> last with the paper's controller in the loop. Returns (steps done,
-    n_hist, head, status)."""
+def floating_loop(first, last, dt, state, forcing, platform, rotor, drive, work, rec, controller, hub_signal_weight):
+    """Steps first -> last with the paper's controller (:class:`ControllerArrays`) in the
+    loop. Returns (steps done, status)."""
     cmd = np.zeros(4)
+    cstate = controller.state
+    y = state.y
     for n in range(first, last):
         pitch = cstate[ck.S_PITCH]
         torque = cstate[ck.S_TORQUE]
-        n_hist, head, status, hh, ra, xdot = floating_step(
-            n, dt, y, f_hist, n_hist, vel_hist, head, hv, pitch, torque, external[n + 1], ramp, platform,
-            pose, aero, aero_work, drive, scratch, rec_y, rec_rotor, rec_tension)
+        status, hh, ra, xdot = floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, work, rec)
         if status != 0:
-            return n + 1 - first, n_hist, head, status
+            return n + 1 - first, status
         signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
-        ck.controller_step(y[OMEGA], signal, xdot, grid, table, param, cstate, cmd)
-        rec_rotor[n + 1, C_WIND_OP] = cmd[2]
-    return last - first, n_hist, head, 0
+        ck.controller_step(y[OMEGA], signal, xdot, controller, cmd)
+        rec.rotor[n + 1, C_WIND_OP] = cmd[2]
+    return last - first, 0
 
 
 @njit
-def floating_initial(y, pitch, torque, scale, external, hv, platform, pose, aero, aero_work, drive, rec_y,
-                     rec_rotor, rec_tension, f0):
+def floating_initial(state, pitch, torque, forcing, platform, rotor, drive, rec, f0):
     """Rotor (cold BEMT) and platform loads at t = 0; the first derivative ``f0`` and row 0.
     Returns (ok, HHwind, RAwind, hub fore-aft velocity)."""
-    inv_mass, body, extra, exc, rad, drag, moor = platform
+    y, hv = state.y, state.hv
     inertia, gear, efficiency = drive
     rotor_force = np.zeros(6)
-    hh, ra, xdot = floating_rotor(0.0, y, pitch, torque, scale, False, pose, aero, aero_work, gear, rotor_force)
+    hh, ra, xdot = floating_rotor(0.0, y, pitch, torque, forcing.thrust_ramp[0], False, rotor, gear, rotor_force)
+    external = forcing.external[0]
     for i in range(6):
         rotor_force[i] += external[i]
     force = np.zeros(6)
-    ok, tension = platform_initial_loads(y[:12], body, extra, exc, rad, drag, moor, rotor_force, hv, force)
-    hub = aero_work[-1]
-    _derivative(y, force, inv_mass, f0)
+    ok, tension = platform_initial_loads(y, platform, rotor_force, hv, force)
+    hub = rotor.work.hub
+    _derivative(y, force, platform.inv_mass, f0)
     f0[OMEGA] = (hub[3] - gear * torque) / inertia
-    _record(0, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_y, rec_rotor)
+    _record(0, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec)
     for i in range(tension.size):
-        rec_tension[0, i] = tension[i]
+        rec.tension[0, i] = tension[i]
     return ok, hh, ra, xdot
 
 
@@ -200,44 +214,32 @@ class RotorOnPlatform:
         self.shaft_body = shaft_to_inertial(rotor.shaft_tilt)
         self.apex_body = np.array([rotor.apex_offset[0], 0.0, rotor.hub_height])
         self.body_points = body_sector_points(disk.sector_positions(), self.shaft_body, self.apex_body)
-        self.area_weights = disk_area_weights(disk.r, disk.dr, disk.n_azimuth)
 
-    def packed(self) -> tuple:
-        """(pose, aero, work, drive) argument tuples; fresh work arrays and BEMT memory."""
-        d, rotor, f = self.disk, self.turbine.rotor, self.wind
-        n_pts = self.body_points.shape[1]
-        sector_xyz = self.body_points.copy()
-        sector_vel = np.zeros_like(sector_xyz)
-        hub_xyz = self.apex_body.reshape(3, 1).copy()
-        rot = self.shaft_body.copy()
-        pose = (self.body_points, self.apex_body, self.shaft_body, np.empty((3, 3)), sector_xyz, sector_vel,
-                hub_xyz, np.zeros(3), rot)
-        state = BemtState.empty(d)
-        aero = (*f.kernel_args(), sector_xyz, sector_vel, hub_xyz, rot, self.area_weights,
-                d.r, d.dr, d.chord, d.twist, d.sigma_p, d.c_tip, d.c_hub, d.e_n, d.e_t, d.e_s,
-                float(rotor.n_blades), rotor.air_density, d.polars.cl, d.polars.cd, d.polars.alpha0,
-                d.polars.inv_dalpha, state.phi, state.slope)
-        work = (state.sectors, state.work, np.empty((n_pts, 3)), *sample_work(n_pts), np.empty((1, 3)),
-                *sample_work(1), np.empty((d.n_radial, d.n_azimuth, 3)), np.zeros(6))
+    def arrays(self):
+        """Fresh :class:`fowtsim.sim.rotor.RotorArrays` (cold BEMT memory)."""
+        return rotor_arrays(self.disk, self.wind, self.shaft_body, self.apex_body)
+
+    def drivetrain(self) -> Drivetrain:
         drive = self.turbine.drivetrain
-        return pose, aero, work, (float(self.turbine.rotor_inertia), float(drive.gearbox_ratio),
-                                  float(drive.generator_efficiency))
+        return Drivetrain(float(self.turbine.rotor_inertia), float(drive.gearbox_ratio),
+                          float(drive.generator_efficiency))
 
     def loads_at(self, q: np.ndarray, v: np.ndarray | None, rotor_speed: float, pitch: float,
                  torque: float, time: float = 0.0) -> RotorLoads:
         """The rotor at platform pose q with rates v (default at rest) at ``time``: its loads
         on the platform, the hub loads in the shaft frame, HHwind, RAwind and the hub
         fore-aft velocity; a cold BEMT solve."""
-        pose, aero, work, drive = self.packed()
+        rotor = self.arrays()
         y = np.zeros(N_STATE)
         y[:6] = q
         if v is not None:
             y[6:12] = v
         y[OMEGA] = rotor_speed
         out = np.zeros(6)
-        hh, ra, xdot = floating_rotor(float(time), y, float(pitch), float(torque), 1.0, False, pose, aero, work,
-                                      drive[1], out)
-        return RotorLoads(platform=out, hub=work[-1].copy(), hub_wind=hh, rotor_average_wind=ra, hub_velocity=xdot)
+        hh, ra, xdot = floating_rotor(float(time), y, float(pitch), float(torque), 1.0, False, rotor,
+                                      self.drivetrain().gear, out)
+        return RotorLoads(platform=out, hub=rotor.work.hub.copy(), hub_wind=hh, rotor_average_wind=ra,
+                          hub_velocity=xdot)
 
 
 @dataclass(frozen=True)
@@ -282,19 +284,13 @@ class FloatingTurbine:
     def __post_init__(self) -> None:
         check_wind_signal(self.wind_signal)
         if self.thrust_ramp < 0:
-            raise ValueError(f"thrust ramp must be >= 0 s, got {self.thrust_ramp}")
+            raise ModelError(f"thrust ramp must be >= 0 s, got {self.thrust_ramp}")
         if isinstance(self.controller, PaperController) and abs(self.controller.dt - self.platform.dt) > 1e-12:
-            raise ValueError(f"controller time step {self.controller.dt} s differs from the simulation step "
+            raise ModelError(f"controller time step {self.controller.dt} s differs from the simulation step "
                              f"{self.platform.dt} s")
         self.rotor = RotorOnPlatform(self.turbine, self.disk, self.wind)
         self.apex_body = self.rotor.apex_body
         self.ramp = wave_ramp_factor(np.arange(self.platform.n_steps + 1) * self.platform.dt, self.thrust_ramp)
-
-    def _packed(self):
-        pose, aero, work, drive = self.rotor.packed()
-        scratch = (np.empty(N_STATE), np.empty(N_STATE), np.empty(N_STATE), np.empty(N_STATE), np.zeros(6),
-                   np.zeros(6), np.zeros(6), np.empty((3, 3)), np.empty(6), np.zeros(self.platform.lines.n_lines))
-        return pose, aero, work, drive, scratch
 
     # -- set-up ------------------------------------------------------------------------
     def rotor_loads_at(self, q: np.ndarray, rotor_speed: float, pitch: float, torque: float) -> np.ndarray:
@@ -338,12 +334,11 @@ class FloatingTurbine:
         if v0 is not None:
             y[6:12] = v0
         y[OMEGA] = rotor_speed
-        rec_y = np.full((n + 1, N_STATE), np.nan)
-        rec_rotor = np.full((n + 1, len(ROTOR_CHANNELS)), np.nan)
         n_lines = len(model.platform.mooring.lines) if model.mooring_model == "moordyn" else model.lines.n_lines
-        rec_tension = np.full((n + 1, n_lines), np.nan)
-        pose, aero, work, drive, scratch = self._packed()
-        platform = model.packed()
+        rec = Records(np.full((n + 1, N_STATE), np.nan), np.full((n + 1, N_ROTOR_RECORD), np.nan),
+                      np.full((n + 1, n_lines), np.nan))
+        run = _Run(platform_state(y, model), Forcing(external, self.ramp), model.packed(), self.rotor.arrays(),
+                   self.rotor.drivetrain(), step_work(model.lines.n_lines), rec)
         self.controller.reset(0.0, rotor_speed, pitch, torque)
         meta = dict(meta or {})
         name = getattr(getattr(self.controller, "params", None), "name", type(self.controller).__name__)
@@ -351,37 +346,30 @@ class FloatingTurbine:
                     thrust_ramp=self.thrust_ramp, n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth,
                     platform=model.platform.name, waves=model.waves.description, dt=model.dt,
                     drag_model=model.drag_model, mooring_model=model.mooring_model)
-        state = _LoopState(y, np.zeros((HISTORY, N_STATE)), model.lines.warm_start(),
-                           model.radiation.empty_history())
         try:
             if model.mooring_model == "moordyn":
-                done = self._python_loop(state, pitch, torque, external, platform, pose, aero, work, drive, scratch,
-                                         rec_y, rec_rotor, rec_tension, progress)
+                done = self._python_loop(run, pitch, torque, progress)
             else:
-                self._initial(state, pitch, torque, external, platform, pose, aero, work, drive, rec_y, rec_rotor,
-                              rec_tension)
+                self._initial(run, pitch, torque)
                 if isinstance(self.controller, PaperController):
-                    done = self._compiled_loop(state, external, platform, pose, aero, work, drive, scratch, rec_y,
-                                               rec_rotor, rec_tension, progress, chunk)
+                    done = self._compiled_loop(run, progress, chunk)
                 else:
-                    done = self._python_loop(state, pitch, torque, external, platform, pose, aero, work, drive,
-                                             scratch, rec_y, rec_rotor, rec_tension, progress, initialised=True)
+                    done = self._python_loop(run, pitch, torque, progress, initialised=True)
         except SimulationUnstable as exc:
-            exc.partial = self._dataset(rec_y, rec_rotor, rec_tension, exc.step, meta)
+            exc.partial = self._dataset(rec, exc.step, meta)
             raise
         meta["wall_time_s"] = round(_time.perf_counter() - started, 3)
-        return self._dataset(rec_y, rec_rotor, rec_tension, done, meta)
+        return self._dataset(rec, done, meta)
 
-    def _initial(self, st, pitch, torque, external, platform, pose, aero, work, drive, rec_y, rec_rotor,
-                 rec_tension):
+    def _initial(self, run: _Run, pitch, torque):
         f0 = np.zeros(N_STATE)
-        ok, _, _, _ = floating_initial(st.y, float(pitch), float(torque), self.ramp[0], external[0], st.hv,
-                                            platform, pose, aero, work, drive, rec_y, rec_rotor, rec_tension, f0)
+        ok, _, _, _ = floating_initial(run.state, float(pitch), float(torque), run.forcing, run.platform, run.rotor,
+                                       run.drive, run.records, f0)
         if not ok:
-            raise SimulationUnstable("mooring did not converge at the initial pose", 0.0, st.y.copy(), step=0)
-        push_history(st.f_hist, f0)
-        st.n_hist = 1
-        rec_rotor[0, C_WIND_OP] = np.nan
+            raise SimulationUnstable("mooring did not converge at the initial pose", 0.0, run.state.y.copy(), step=0)
+        push_history(run.state.f_hist, f0)
+        run.state.counters[0] = 1
+        run.records.rotor[0, C_WIND_OP] = np.nan
 
     def _fail(self, status: int, step: int, y: np.ndarray):
         t = step * self.platform.dt
@@ -389,31 +377,28 @@ class FloatingTurbine:
                                  f"{np.array2string(y[:6], precision=4)}, rotor speed {y[OMEGA]:.4f} rad/s",
                                  t, y.copy(), step=step)
 
-    def _compiled_loop(self, st, external, platform, pose, aero, work, drive, scratch, rec_y, rec_rotor,
-                       rec_tension, progress, chunk) -> int:
+    def _compiled_loop(self, run: _Run, progress, chunk) -> int:
         model = self.platform
-        grid, table, param, cstate = self.controller.packed()
         weight = 1.0 if self.wind_signal == "hub" else 0.0
+        controller = self.controller.packed()
         k = 0
         while k < model.n_steps:
             last = min(k + chunk, model.n_steps)
-            done, st.n_hist, st.head, status = floating_loop(
-                k, last, model.dt, st.y, st.f_hist, st.n_hist, st.vel_hist, st.head, st.hv, external, self.ramp,
-                platform, pose, aero, work, drive, scratch, rec_y, rec_rotor, rec_tension, weight, grid, table,
-                param, cstate)
+            done, status = floating_loop(k, last, model.dt, run.state, run.forcing, run.platform, run.rotor,
+                                         run.drive, run.work, run.records, controller, weight)
             k += done
             if status:
-                self._fail(status, k, st.y)
+                self._fail(status, k, run.state.y)
             if progress is not None:
                 progress(k, model.n_steps)
         return k
 
-    def _python_loop(self, st, pitch, torque, external, platform, pose, aero, work, drive, scratch, rec_y,
-                     rec_rotor, rec_tension, progress, initialised: bool = False) -> int:
+    def _python_loop(self, run: _Run, pitch, torque, progress, initialised: bool = False) -> int:
         """Each step from Python: a controller with ``step`` (ROSCO, a user's), and/or
         MoorDyn lines advanced to the predicted state, their loads through ``external``."""
         model = self.platform
         dt = model.dt
+        st, rec = run.state, run.records
         pitch, torque = float(pitch), float(torque)
         moordyn = None
         if model.mooring_model == "moordyn":
@@ -424,21 +409,21 @@ class FloatingTurbine:
         y_pred = np.empty(N_STATE)
         try:
             if moordyn is not None:
-                external = external.copy()
+                external = run.forcing.external.copy()
                 external[0] += moordyn.initialise(st.y[:6], st.y[6:12])
-                rec_tension[0] = moordyn.fairlead_tensions()
+                run = run._replace(forcing=run.forcing._replace(external=external))
+                rec.tension[0] = moordyn.fairlead_tensions()
             if not initialised:
-                self._initial(st, pitch, torque, external, platform, pose, aero, work, drive, rec_y, rec_rotor,
-                              rec_tension)
+                self._initial(run, pitch, torque)
+            external = run.forcing.external
             for n in range(model.n_steps):
                 if moordyn is not None:
-                    abm_predict(st.y, st.f_hist, st.n_hist, dt, AB, y_pred)
+                    abm_predict(st.y, st.f_hist, int(st.counters[0]), dt, AB, y_pred)
                     external[n + 1] += moordyn.step(y_pred[:6], y_pred[6:12], n * dt, dt)
-                st.n_hist, st.head, status, hh, ra, xdot = floating_step(
-                    n, dt, st.y, st.f_hist, st.n_hist, st.vel_hist, st.head, st.hv, pitch, torque, external[n + 1],
-                    self.ramp, platform, pose, aero, work, drive, scratch, rec_y, rec_rotor, rec_tension)
+                status, hh, ra, xdot = floating_step(n, dt, st, pitch, torque, run.forcing, run.platform, run.rotor,
+                                                     run.drive, run.work, rec)
                 if moordyn is not None:
-                    rec_tension[n + 1] = moordyn.fairlead_tensions()
+                    rec.tension[n + 1] = moordyn.fairlead_tensions()
                 if status:
                     self._fail(status, n + 1, st.y)
                 signal = hh if self.wind_signal == "hub" else ra
@@ -447,7 +432,6 @@ class FloatingTurbine:
                     rosco_motion(acc[6] + self.apex_body[2] * acc[10], acc[10])
                 new = self.controller.step((n + 1) * dt, st.y[OMEGA], signal, xdot, pitch, torque)
                 pitch, torque = float(new[0]), float(new[1])
-                rec_rotor[n + 1, C_WIND_OP] = signal
                 if progress is not None and (n + 1) % 200 == 0:
                     progress(n + 1, model.n_steps)
         finally:
@@ -455,35 +439,33 @@ class FloatingTurbine:
                 moordyn.close()
         return model.n_steps
 
-    def _dataset(self, rec_y, rec_rotor, rec_tension, n_done: int, meta: dict) -> xr.Dataset:
-        ds = platform_dataset(self.platform, rec_y[:, :12], rec_tension, n_done, meta)
-        for k, (name, units, long, scale) in enumerate(ROTOR_CHANNELS):
-            ds[name] = (("time",), rec_rotor[: n_done + 1, k] * scale, {"units": units, "long_name": long})
-        return ds
+    def _dataset(self, rec: Records, n_done: int, meta: dict) -> xr.Dataset:
+        ds = platform_dataset(self.platform, rec.y[:, :12], rec.tension, n_done, meta)
+        return ds.assign(channel_variables(ROTOR_CHANNELS, rec.rotor, n_done + 1))
 
 
-@dataclass
-class _LoopState:
-    """What the loop carries between calls: state, derivative history, mooring warm
-    start, radiation velocity history."""
+class _Run(NamedTuple):
+    """The arrays of one run of :class:`FloatingTurbine`."""
 
-    y: np.ndarray
-    f_hist: np.ndarray
-    hv: np.ndarray
-    vel_hist: np.ndarray
-    n_hist: int = 0
-    head: int = 0
+    state: PlatformState
+    forcing: Forcing
+    platform: object  # fowtsim.sim.platform.PlatformArrays
+    rotor: object     # fowtsim.sim.rotor.RotorArrays
+    drive: Drivetrain
+    work: StepWork
+    records: Records
 
 
 @njit
-def imposed_motion_loop(n_steps, dt, q_series, v_series, omega0, pose, aero, aero_work, drive, hub_signal_weight,
-                        grid, table, param, cstate, rec_rotor, rec_force):
+def imposed_motion_loop(n_steps, dt, q_series, v_series, omega0, rotor, drive, controller, hub_signal_weight,
+                        rec_rotor, rec_force):
     """The rotor and the paper's controller on a platform whose motion is prescribed
-    (q, v at every step): Eq. (9) by Adams-Bashforth 2, the BEMT once per step, as in the
-    bottom-fixed loop. Records the rotor channels and the rotor's loads on the platform.
-    Returns the number of steps recorded."""
+    (q, v (n_steps + 1, 6) at every step): Eq. (9) by Adams-Bashforth 2, the BEMT once per
+    step, as in the bottom-fixed loop. Records the rotor channels and the rotor's loads on
+    the platform. Returns the number of steps recorded."""
     inertia, gear, efficiency = drive
-    hub = aero_work[-1]
+    cstate = controller.state
+    hub = rotor.work.hub
     y = np.zeros(N_STATE)
     cmd = np.zeros(4)
     rotor_force = np.zeros(6)
@@ -496,14 +478,14 @@ def imposed_motion_loop(n_steps, dt, q_series, v_series, omega0, pose, aero, aer
             y[i] = q_series[n, i]
             y[6 + i] = v_series[n, i]
         y[OMEGA] = omega
-        hh, ra, xdot = floating_rotor(n * dt, y, pitch, torque, 1.0, n > 0, pose, aero, aero_work, gear, rotor_force)
-        _record_rotor(n, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_rotor)
+        hh, ra, xdot = floating_rotor(n * dt, y, pitch, torque, 1.0, n > 0, rotor, gear, rotor_force)
+        record_rotor(n, omega, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_rotor)
         for i in range(6):
             rec_force[n, i] = rotor_force[i]
         if not np.isfinite(hub[3]) or not (0.0 < omega < MAX_ROTOR_SPEED):
             return n
         signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
-        ck.controller_step(omega, signal, xdot, grid, table, param, cstate, cmd)
+        ck.controller_step(omega, signal, xdot, controller, cmd)
         rec_rotor[n, C_WIND_OP] = cmd[2]
         f = (hub[3] - gear * torque) / inertia
         if n == 0:
@@ -523,9 +505,9 @@ def harmonic_motion(dof: str, amplitude: float, frequency: float, n_steps: int, 
     (the paper rotates about the system's CoM), so the reference point moves too.
     """
     if dof not in DOF_NAMES:
-        raise ValueError(f"dof must be one of {DOF_NAMES}, got {dof!r}")
+        raise ModelError(f"dof must be one of {DOF_NAMES}, got {dof!r}")
     if not frequency > 0:
-        raise ValueError(f"frequency must be positive, got {frequency}")
+        raise ModelError(f"frequency must be positive, got {frequency}")
     k = DOF_NAMES.index(dof)
     t = np.arange(n_steps + 1) * dt
     w = 2 * np.pi * frequency
@@ -561,34 +543,25 @@ def imposed_motion(turbine: Turbine, disk: RotorDisk, wind: WindField, controlle
     ``q`` and rates ``v`` (n + 1, 6) at step dt (the paper's Fig. 14): rotor channels, the
     imposed motion and the rotor's loads on the platform reference point."""
     if not isinstance(controller, PaperController):
-        raise TypeError("imposed motion runs the paper's controller family (compiled loop)")
+        raise ModelError("imposed motion runs the paper's controller family (compiled loop)")
     check_wind_signal(wind_signal)
     q = np.ascontiguousarray(q, float)
     v = np.ascontiguousarray(v, float)
     if q.shape != v.shape or q.ndim != 2 or q.shape[1] != 6:
-        raise ValueError(f"q and v must both have shape (n + 1, 6), got {q.shape} and {v.shape}")
+        raise ModelError(f"q and v must both have shape (n + 1, 6), got {q.shape} and {v.shape}")
     n_steps = q.shape[0] - 1
     rotor = RotorOnPlatform(turbine, disk, wind)
-    pose, aero, work, drive = rotor.packed()
-    rec_rotor = np.full((n_steps + 1, len(ROTOR_CHANNELS)), np.nan)
+    rec_rotor = np.full((n_steps + 1, N_ROTOR_RECORD), np.nan)
     rec_force = np.full((n_steps + 1, 6), np.nan)
     controller.reset(0.0, rotor_speed, pitch, torque)
-    grid, table, param, cstate = controller.packed()
-    done = imposed_motion_loop(n_steps, dt, q, v, float(rotor_speed), pose, aero, work, drive,
-                               1.0 if wind_signal == "hub" else 0.0, grid, table, param, cstate, rec_rotor, rec_force)
+    done = imposed_motion_loop(n_steps, dt, q, v, float(rotor_speed), rotor.arrays(), rotor.drivetrain(),
+                               controller.packed(), 1.0 if wind_signal == "hub" else 0.0, rec_rotor, rec_force)
     if done < n_steps + 1:
-        raise RuntimeError(f"rotor run away or non-finite loads at t = {done * dt:.2f} s under imposed motion")
+        raise SimulationError(f"rotor run away or non-finite loads at t = {done * dt:.2f} s under imposed motion")
     t = np.arange(n_steps + 1) * dt
-    data = {}
-    for ch in PLATFORM_CHANNELS:
-        series = q[:, ch.index] if ch.index < 6 else v[:, ch.index - 6]
-        data[ch.name] = (("time",), series * ch.scale, {"units": ch.units, "long_name": f"imposed {ch.long_name}"})
-    for k, (name, units, long, scale) in enumerate(ROTOR_CHANNELS):
-        data[name] = (("time",), rec_rotor[:, k] * scale, {"units": units, "long_name": long})
-    for k, name in enumerate(("RotFxi", "RotFyi", "RotFzi", "RotMxi", "RotMyi", "RotMzi")):
-        unit = "kN" if k < 3 else "kN m"
-        data[name] = (("time",), rec_force[:, k] * 1e-3,
-                      {"units": unit, "long_name": "rotor load on the platform reference point, inertial axes"})
+    data = channel_variables(PLATFORM_CHANNELS, np.hstack([q, v]), prefix="imposed ")
+    data.update(channel_variables(ROTOR_CHANNELS, rec_rotor))
+    data.update(channel_variables(ROTOR_LOAD_CHANNELS, rec_force))
     ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})})
     name = getattr(getattr(controller, "params", None), "name", "controller")
     ds.attrs.update(turbine=turbine.name, strategy=name, wind_signal=wind_signal, dt=dt)

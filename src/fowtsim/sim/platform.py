@@ -14,10 +14,12 @@ load, or MoorDyn) adds its loads, held over each step.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from fowtsim._numerics import njit, rotation_xyz
+from fowtsim.errors import ModelError, SimulationError
 from fowtsim.hydro.excitation import ExcitationComponents, excitation_force
 from fowtsim.hydro.hydrostatics import additional_matrix_force, hydrostatic_gravity_force
 from fowtsim.hydro.morison import DragStrips, morison_drag_force
@@ -32,7 +34,7 @@ MOORING_MODELS = ("quasi-static", "moordyn", "none")
 RUNAWAY = np.array([2000.0, 2000.0, 200.0, 1.2, 1.2, 3.2])  # |xi| beyond these: unstable
 
 
-class SimulationUnstable(RuntimeError):
+class SimulationUnstable(SimulationError):
     """The simulation produced NaN or a runaway state; carries time, state, the step
     index and the results up to that step."""
 
@@ -51,6 +53,84 @@ def wave_ramp_factor(t: np.ndarray, ramp: float) -> np.ndarray:
     return np.where(t < ramp, 0.5 * (1 - np.cos(np.pi * np.clip(t, 0, ramp) / ramp)), 1.0)
 
 
+class BodyArrays(NamedTuple):
+    """Hydrostatics and weight of the rigid body."""
+
+    stiffness: np.ndarray         # (6, 6) hydrostatic stiffness of the waterplane [N/m, N, N m]
+    buoyancy: float               # rho g V of the displaced volume [N]
+    center_of_buoyancy: np.ndarray  # (3,) at rest, platform frame [m]
+    weight: float                 # m g of the whole system [N]
+    center_of_mass: np.ndarray    # (3,) platform frame [m]
+
+
+class ExtraMatrices(NamedTuple):
+    """HydroDyn's additional loads: F = F0 - C q - B v - B_quad |v| v."""
+
+    preload: np.ndarray           # (6,) AddF0 [N, N m]
+    stiffness: np.ndarray         # (6, 6) AddCLin
+    linear_damping: np.ndarray    # (6, 6) AddBLin
+    quadratic_damping: np.ndarray  # (6, 6) AddBQuad (zeros unless the drag model is "quadratic")
+
+
+class ExcitationArrays(NamedTuple):
+    """First-order wave excitation by component (:class:`ExcitationComponents`)."""
+
+    omega: np.ndarray     # (n,) component frequencies [rad/s]
+    kx: np.ndarray        # (n,) wave-number components along x [1/m]
+    ky: np.ndarray        # (n,) along y [1/m]
+    phase: np.ndarray     # (n,) phases [rad]
+    coeff_re: np.ndarray  # (n, 6) real part of the force per component [N, N m]
+    coeff_im: np.ndarray  # (n, 6) imaginary part
+    scale: np.ndarray     # (n_steps + 1,) the wave ramp at every step
+
+
+class RadiationArrays(NamedTuple):
+    """The radiation memory kernel, sparse by DOF pair (:class:`RadiationMemory`)."""
+
+    kernel: np.ndarray    # (n_lags, n_pairs) K(k dt) with the trapezoid weights folded in
+    row: np.ndarray       # (n_pairs,) force DOF of each pair
+    col: np.ndarray       # (n_pairs,) velocity DOF
+
+
+class DragArrays(NamedTuple):
+    """Morison drag strips (:class:`DragStrips`) and the wave velocity at them."""
+
+    position: np.ndarray     # (n, 3) strip centres, platform frame [m]
+    axis: np.ndarray         # (n, 3) member axes
+    section_a: np.ndarray    # (n, 3) first section axis
+    section_b: np.ndarray    # (n, 3) second section axis
+    coefficient: np.ndarray  # (n, 3) 1/2 rho Cd D L (round), or the e_a and e_b terms (rectangular) [kg/m]
+    velocity: np.ndarray     # (n_steps + 1, n, 3) wave particle velocity at the strips [m/s]
+
+
+class PlatformArrays(NamedTuple):
+    """Everything the compiled platform loads read, built once per run by
+    :meth:`PlatformModel.packed`."""
+
+    inv_mass: np.ndarray  # (6, 6) inverse of M + A_inf
+    body: BodyArrays
+    extra: ExtraMatrices
+    excitation: ExcitationArrays
+    radiation: RadiationArrays
+    drag: DragArrays
+    mooring: tuple        # (anchor, fairlead, properties) of :func:`fowtsim.mooring.quasistatic.mooring_force`
+
+
+class PlatformState(NamedTuple):
+    """What a time loop carries from step to step (built by :func:`platform_state`)."""
+
+    y: np.ndarray         # (n_state,) the state, xi and xi' first
+    f_hist: np.ndarray    # (HISTORY, n_state) derivative history of the multistep integrator
+    vel_hist: np.ndarray  # (n_lags, 6) ring buffer of past velocities (radiation memory)
+    hv: np.ndarray        # (n_lines, 2) mooring warm start (fairlead H, V)
+    counters: np.ndarray  # (2,) int64: derivatives in the history, ring-buffer head
+
+
+def platform_state(y: np.ndarray, model: "PlatformModel") -> PlatformState:
+    return PlatformState(y, np.zeros((HISTORY, y.size)), model.radiation.empty_history(), model.lines.warm_start(),
+                         np.zeros(2, np.int64))
+
+
 @dataclass(frozen=True, eq=False)
 class PlatformModel:
     """Everything the compiled loop needs, packed as arrays (built once per case)."""
@@ -62,8 +142,8 @@ class PlatformModel:
     drag_model: str
     mooring_model: str
     inv_mass: np.ndarray
-    body: tuple
-    extra: tuple
+    body: BodyArrays
+    extra: ExtraMatrices
     excitation: ExcitationComponents
     radiation: RadiationMemory
     strips: DragStrips
@@ -82,24 +162,24 @@ class PlatformModel:
         smooth (1 - cos)/2 over this time, so a run starts without a transient kick.
         """
         if drag_model not in DRAG_MODELS:
-            raise ValueError(f"drag model must be one of {DRAG_MODELS}, got {drag_model!r}")
+            raise ModelError(f"drag model must be one of {DRAG_MODELS}, got {drag_model!r}")
         if mooring_model not in MOORING_MODELS:
-            raise ValueError(f"mooring model must be one of {MOORING_MODELS}, got {mooring_model!r}")
+            raise ModelError(f"mooring model must be one of {MOORING_MODELS}, got {mooring_model!r}")
         if not dt > 0 or not duration > 0:
-            raise ValueError("dt and duration must be positive")
+            raise ModelError(f"dt and duration must be positive, got {dt} s and {duration} s")
         hydro = platform.hydro
         mass = mass or platform.mass
         n_steps = int(round(duration / dt))
         m_total = mass.matrix() + hydro.added_mass_inf
         g = hydro.gravity
-        body = (hydro.hydrostatic_stiffness.copy(), hydro.water_density * g * hydro.displaced_volume,
-                hydro.center_of_buoyancy.copy(), mass.mass * g, mass.center_of_mass.copy())
+        body = BodyArrays(hydro.hydrostatic_stiffness.copy(), hydro.water_density * g * hydro.displaced_volume,
+                          hydro.center_of_buoyancy.copy(), mass.mass * g, mass.center_of_mass.copy())
         quad = platform.additional_quadratic_damping if drag_model == "quadratic" else np.zeros((6, 6))
-        extra = (platform.additional_preload.copy(), platform.additional_stiffness.copy(),
-                 platform.additional_linear_damping.copy(), np.ascontiguousarray(quad))
+        extra = ExtraMatrices(platform.additional_preload.copy(), platform.additional_stiffness.copy(),
+                              platform.additional_linear_damping.copy(), np.ascontiguousarray(quad))
         if drag_model == "members":
             if not platform.members:
-                raise ValueError(f"platform {platform.name} has no members for Morison drag; "
+                raise ModelError(f"platform {platform.name} has no members for Morison drag; "
                                  "use drag model 'quadratic' or 'none'")
             strips = DragStrips.from_members(platform.members, hydro.water_density, strip_length)
         else:
@@ -110,7 +190,7 @@ class PlatformModel:
         strip_velocity *= wave_scale[:, None, None]
         if mooring_model == "quasi-static":
             if platform.mooring is None:
-                raise ValueError(f"platform {platform.name} has no mooring lines")
+                raise ModelError(f"platform {platform.name} has no mooring lines")
             lines = QuasiStaticLines.from_system(platform.mooring, hydro.water_density, g)
         else:
             lines = QuasiStaticLines.empty()
@@ -123,42 +203,62 @@ class PlatformModel:
             wave_scale=wave_scale,
         )
 
-    def packed(self) -> tuple:
+    def packed(self) -> PlatformArrays:
         e, r, s, m = self.excitation, self.radiation, self.strips, self.lines
-        return (self.inv_mass, self.body, self.extra,
-                (e.omega, e.kx, e.ky, e.phase, e.coeff_re, e.coeff_im, self.wave_scale),
-                (r.kernel, r.row, r.col),
-                (s.position, s.axis, s.section_a, s.section_b, s.coefficient, self.strip_velocity),
-                (m.anchor, m.fairlead, m.properties))
+        return PlatformArrays(
+            self.inv_mass, self.body, self.extra,
+            ExcitationArrays(e.omega, e.kx, e.ky, e.phase, e.coeff_re, e.coeff_im, self.wave_scale),
+            RadiationArrays(r.kernel, r.row, r.col),
+            DragArrays(s.position, s.axis, s.section_a, s.section_b, s.coefficient, self.strip_velocity),
+            (m.anchor, m.fairlead, m.properties))
+
+
+class LoadWork(NamedTuple):
+    """Work arrays of :func:`platform_loads`."""
+
+    rot: np.ndarray      # (3, 3) platform rotation
+    lines: np.ndarray    # (6,) mooring solver scratch
+    tension: np.ndarray  # (n_lines,) fairlead tensions of the last evaluation [N]
+
+
+def load_work(n_lines: int) -> LoadWork:
+    return LoadWork(np.empty((3, 3)), np.empty(6), np.zeros(n_lines))
 
 
 @njit
-def platform_loads(step, y, body, extra, rad, drag, moor, step_force, hv, tension, rot, work, force):
-    """The total load (6,) on the platform for state y at step ``step``.
+def platform_loads(step, y, platform, step_force, hv, work, force):
+    """The total load (6,) on the platform for state y (xi, xi' first) at step ``step``.
 
     ``step_force`` holds the loads computed once per step: the radiation memory of the
     past velocities, the wave excitation (at the predicted position: the position
     changes by O(dt^5) between predictor and corrector) and the external load.
+    ``work`` is a :class:`LoadWork` (its ``tension`` gets the fairlead tensions).
     Returns False if a mooring line failed to converge.
     """
+    body, extra, rad, drag, moor = platform.body, platform.extra, platform.radiation, platform.drag, platform.mooring
+    rot = work.rot
     q = y[:6]
-    v = y[6:]
+    v = y[6:12]
     rotation_xyz(q[3], q[4], q[5], rot)
     for i in range(6):
         force[i] = step_force[i]
-    hydrostatic_gravity_force(q, rot, body[0], body[1], body[2], body[3], body[4], force)
-    additional_matrix_force(q, v, extra[0], extra[1], extra[2], extra[3], force)
-    memory_force_add_current(rad[0], rad[1], rad[2], v, force)
-    morison_drag_force(q, v, rot, drag[0], drag[1], drag[2], drag[3], drag[4], drag[5][step], force)
-    return mooring_force(q, rot, moor[0], moor[1], moor[2], hv, tension, work, force)
+    hydrostatic_gravity_force(q, rot, body.stiffness, body.buoyancy, body.center_of_buoyancy, body.weight,
+                              body.center_of_mass, force)
+    additional_matrix_force(q, v, extra.preload, extra.stiffness, extra.linear_damping, extra.quadratic_damping,
+                            force)
+    memory_force_add_current(rad.kernel, rad.row, rad.col, v, force)
+    morison_drag_force(q, v, rot, drag.position, drag.axis, drag.section_a, drag.section_b, drag.coefficient,
+                       drag.velocity[step], force)
+    return mooring_force(q, rot, moor[0], moor[1], moor[2], hv, work.tension, work.lines, force)
 
 
 @njit
-def step_loads(t, step, y_pred, exc, rad, vel_hist, head, external, out):
+def step_loads(t, step, y_pred, platform, vel_hist, head, external, out):
     """Loads held over one step: memory of past velocities + excitation + external."""
-    memory_force_history(rad[0], rad[1], rad[2], vel_hist, head, out)
-    excitation_force(t, y_pred[0], y_pred[1], exc[0], exc[1], exc[2], exc[3], exc[4], exc[5],
-                     exc[6][step], out)
+    rad, exc = platform.radiation, platform.excitation
+    memory_force_history(rad.kernel, rad.row, rad.col, vel_hist, head, out)
+    excitation_force(t, y_pred[0], y_pred[1], exc.omega, exc.kx, exc.ky, exc.phase, exc.coeff_re, exc.coeff_im,
+                     exc.scale[step], out)
     for i in range(6):
         out[i] += external[i]
 
@@ -173,33 +273,42 @@ def _derivative(y, force, inv_mass, f):
         f[6 + i] = acc
 
 
+class PlatformRecords(NamedTuple):
+    """What :func:`platform_loop` records at every step."""
+
+    y: np.ndarray        # (n_steps + 1, 12) state
+    tension: np.ndarray  # (n_steps + 1, n_lines) fairlead tensions [N]
+    force: np.ndarray    # (n_steps + 1, 6) total load on the platform [N, N m]
+
+
 @njit
-def platform_loop(first, last, dt, y, f_hist, n_hist, vel_hist, head, hv, inv_mass, body, extra,
-                  exc, rad, drag, moor, external, out_y, out_tension, out_force):
-    """Advance steps first -> last (exclusive end index of states), recording y, fairlead
-    tensions and the total load at each new step. Returns (steps done, n_hist, head,
-    status) with status 0 ok, 1 non-finite or runaway state, 2 mooring failure."""
+def platform_loop(first, last, dt, state, platform, external, records):
+    """Advance steps first -> last (exclusive end index of states) of the platform alone,
+    recording y, fairlead tensions and the total load at each new step. Returns (steps
+    done, status) with status 0 ok, 1 non-finite or runaway state, 2 mooring failure;
+    ``state`` (:class:`PlatformState`) is updated."""
+    y, f_hist, vel_hist, hv, counters = state
+    n_hist, head = counters[0], counters[1]
     n_lags = vel_hist.shape[0]
-    rot = np.empty((3, 3))
-    work = np.empty(6)
+    work = LoadWork(np.empty((3, 3)), np.empty(6), np.zeros(platform.mooring[0].shape[0]))
+    tension = work.tension
     mem = np.zeros(6)
     force = np.zeros(6)
     y_pred = np.empty(12)
     y_new = np.empty(12)
     f_pred = np.empty(12)
     f_new = np.empty(12)
-    tension = np.zeros(moor[0].shape[0])
+    status = 0
+    done = last - first
     for n in range(first, last):
         t_next = (n + 1) * dt
         abm_predict(y, f_hist, n_hist, dt, AB, y_pred)
-        step_loads(t_next, n + 1, y_pred, exc, rad, vel_hist, head, external[n + 1], mem)
-        ok = platform_loads(n + 1, y_pred, body, extra, rad, drag, moor, mem, hv, tension, rot,
-                            work, force)
-        _derivative(y_pred, force, inv_mass, f_pred)
+        step_loads(t_next, n + 1, y_pred, platform, vel_hist, head, external[n + 1], mem)
+        ok = platform_loads(n + 1, y_pred, platform, mem, hv, work, force)
+        _derivative(y_pred, force, platform.inv_mass, f_pred)
         abm_correct(y, f_pred, f_hist, n_hist, dt, AM, y_new)
-        ok = ok and platform_loads(n + 1, y_new, body, extra, rad, drag, moor, mem, hv, tension,
-                                   rot, work, force)
-        _derivative(y_new, force, inv_mass, f_new)
+        ok = ok and platform_loads(n + 1, y_new, platform, mem, hv, work, force)
+        _derivative(y_new, force, platform.inv_mass, f_new)
         push_history(f_hist, f_new)
         n_hist = min(n_hist + 1, HISTORY)
         for i in range(12):
@@ -208,31 +317,36 @@ def platform_loop(first, last, dt, y, f_hist, n_hist, vel_hist, head, hv, inv_ma
             vel_hist[head, i] = y[6 + i]
         head = (head + 1) % n_lags
         for i in range(12):
-            out_y[n + 1, i] = y[i]
+            records.y[n + 1, i] = y[i]
         for i in range(tension.size):
-            out_tension[n + 1, i] = tension[i]
+            records.tension[n + 1, i] = tension[i]
         for i in range(6):
-            out_force[n + 1, i] = force[i]
+            records.force[n + 1, i] = force[i]
         for i in range(6):
             if not (abs(y[i]) < RUNAWAY[i]) or not np.isfinite(y[6 + i]):
-                return n + 1 - first, n_hist, head, 1
-        if not ok:
-            return n + 1 - first, n_hist, head, 2
-    return last - first, n_hist, head, 0
+                status = 1
+        if status == 0 and not ok:
+            status = 2
+        if status != 0:
+            done = n + 1 - first
+            break
+    counters[0] = n_hist
+    counters[1] = head
+    return done, status
 
 
 @njit
-def platform_initial_loads(y, body, extra, exc, rad, drag, moor, external, hv, force):
-    """Loads at t = 0 (no radiation memory yet), for the first derivative."""
-    rot = np.empty((3, 3))
-    work = np.empty(6)
-    tension = np.zeros(moor[0].shape[0])
+def platform_initial_loads(y, platform, external, hv, force):
+    """Loads at t = 0 (no radiation memory yet), for the first derivative. Returns
+    (mooring converged, fairlead tensions)."""
+    work = LoadWork(np.empty((3, 3)), np.empty(6), np.zeros(platform.mooring[0].shape[0]))
     held = np.zeros(6)
-    excitation_force(0.0, y[0], y[1], exc[0], exc[1], exc[2], exc[3], exc[4], exc[5], exc[6][0], held)
+    exc = platform.excitation
+    excitation_force(0.0, y[0], y[1], exc.omega, exc.kx, exc.ky, exc.phase, exc.coeff_re, exc.coeff_im,
+                     exc.scale[0], held)
     for i in range(6):
         held[i] += external[i]
-    return platform_loads(0, y, body, extra, rad, drag, moor, held, hv, tension, rot, work,
-                          force), tension
+    return platform_loads(0, y, platform, held, hv, work, force), work.tension
 
 
 class PlatformIntegrator:
@@ -254,27 +368,30 @@ class PlatformIntegrator:
         self.external = np.zeros((n + 1, 6)) if external_force is None else \
             np.ascontiguousarray(np.broadcast_to(external_force, (n + 1, 6)), float).copy()
         self.packed = model.packed()
-        self.states = np.full((n + 1, 12), np.nan)
-        self.tensions = np.full((n + 1, model.lines.n_lines), np.nan)
-        self.loads = np.full((n + 1, 6), np.nan)
-        self.hv = model.lines.warm_start()
-        self.vel_hist = model.radiation.empty_history()
-        self.head = 0
-        self.f_hist = np.zeros((HISTORY, 12))
-        inv_mass, body, extra, exc, rad, drag, moor = self.packed
+        self.records = PlatformRecords(np.full((n + 1, 12), np.nan), np.full((n + 1, model.lines.n_lines), np.nan),
+                                       np.full((n + 1, 6), np.nan))
+        self.states, self.tensions, self.loads = self.records  # what the loop fills in
+        self.state = platform_state(self.y, model)
         force = np.zeros(6)
-        ok, tension = platform_initial_loads(self.y, body, extra, exc, rad, drag, moor,
-                                             self.external[0], self.hv, force)
+        ok, tension = platform_initial_loads(self.y, self.packed, self.external[0], self.state.hv, force)
         if not ok:
             raise SimulationUnstable("mooring did not converge at the initial pose", 0.0, self.y.copy())
         f0 = np.zeros(12)
-        _derivative(self.y, force, inv_mass, f0)
-        push_history(self.f_hist, f0)
-        self.n_hist = 1
+        _derivative(self.y, force, self.packed.inv_mass, f0)
+        push_history(self.state.f_hist, f0)
+        self.state.counters[0] = 1
         self.step_index = 0
         self.states[0] = self.y
         self.tensions[0] = tension
         self.loads[0] = force
+
+    @property
+    def f_hist(self) -> np.ndarray:
+        return self.state.f_hist
+
+    @property
+    def n_hist(self) -> int:
+        return int(self.state.counters[0])
 
     @property
     def time(self) -> float:
@@ -282,11 +399,8 @@ class PlatformIntegrator:
 
     def advance(self, n_steps: int | None = None) -> None:
         last = self.model.n_steps if n_steps is None else min(self.step_index + n_steps, self.model.n_steps)
-        inv_mass, body, extra, exc, rad, drag, moor = self.packed
-        done, self.n_hist, self.head, status = platform_loop(
-            self.step_index, last, self.model.dt, self.y, self.f_hist, self.n_hist, self.vel_hist,
-            self.head, self.hv, inv_mass, body, extra, exc, rad, drag, moor, self.external,
-            self.states, self.tensions, self.loads)
+        done, status = platform_loop(self.step_index, last, self.model.dt, self.state, self.packed, self.external,
+                                     self.records)
         self.step_index += done
         if status:
             what = "non-finite or runaway platform state" if status == 1 else "a mooring line failed to converge"

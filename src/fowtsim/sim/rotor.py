@@ -14,50 +14,107 @@ velocities V_a, V_t of Eq. 3), in the shaft frame R R_tilt.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from fowtsim._numerics import njit, rotation_xyz
 from fowtsim._numerics.wrench import add_force
-from fowtsim.aero.rotor import disk_loads_kernel
-from fowtsim.wind.field import sample_field
+from fowtsim.errors import ModelError
+from fowtsim.aero.rotor import BemtMemory, BemtState, DiskArrays, RotorDisk, disk_loads_kernel
+from fowtsim.sim.state import (C_AERO_TORQUE, C_HH, C_OMEGA, C_PITCH, C_POWER, C_RA, C_REL, C_THRUST, C_TORQUE,
+                               C_XDOT)
+from fowtsim.wind.field import SampleWork, WindField, WindGrid, sample_field, sample_work
 
 WIND_SIGNALS = ("hub", "rotor_average")
 
-# the rotor's output channels, in the column order both time loops record them
-ROTOR_CHANNELS = (  # name, units, long name, scale from SI
-    ("RotSpeed", "rpm", "rotor speed", 30.0 / np.pi),
-    ("BldPitch1", "deg", "blade pitch", 180.0 / np.pi),
-    ("GenTq", "kN m", "generator torque", 1e-3),
-    ("GenPwr", "kW", "generator power", 1e-3),
-    ("RotThrust", "kN", "rotor thrust (along the shaft)", 1e-3),
-    ("RotTorq", "kN m", "aerodynamic rotor torque", 1e-3),
-    ("Wind1VelX", "m/s", "hub-height wind (HHwind)", 1.0),
-    ("RAwind", "m/s", "rotor-disk-averaged wind (Eq. 33)", 1.0),
-    ("WindOp", "m/s", "operating-point wind of the controller", 1.0),
-)
+class RotorGeometry(NamedTuple):
+    """The rotor in the platform frame with the platform at rest (constant over a run)."""
+
+    body_points: np.ndarray   # (3, N_r N_theta) sector mid-points relative to the reference point [m]
+    apex_body: np.ndarray     # (3,) rotor apex relative to the reference point [m]
+    shaft_body: np.ndarray    # (3, 3) shaft frame in the platform frame (the tilt)
+    area_weights: np.ndarray  # (N_r N_theta,) weights of Eq. (33), summing to 1
+
+
+class RotorKinematics(NamedTuple):
+    """Where the sectors are and how they move, in inertial axes (written by
+    :func:`rotor_pose` every step; at rest for a bottom-fixed rotor)."""
+
+    sector_xyz: np.ndarray    # (3, N_r N_theta) positions by axis [m]
+    sector_vel: np.ndarray    # (3, N_r N_theta) velocities by axis [m/s]
+    hub_xyz: np.ndarray       # (3, 1) apex position [m]
+    hub_vel: np.ndarray       # (3,) apex velocity [m/s]
+    rot: np.ndarray           # (3, 3) shaft frame in inertial axes
+    platform_rot: np.ndarray  # (3, 3) work space: the platform rotation
+
+
+class RotorWork(NamedTuple):
+    """Work arrays of :func:`rotor_aero_step`; ``hub`` holds its result."""
+
+    wind_in: np.ndarray       # (N_r N_theta, 3) free wind at the sectors [m/s]
+    sector_sample: SampleWork
+    hub_wind: np.ndarray      # (1, 3) free wind at the apex [m/s]
+    hub_sample: SampleWork
+    wind_shaft: np.ndarray    # (N_r, N_theta, 3) relative inflow in the shaft frame [m/s]
+    hub: np.ndarray           # (6,) hub loads Fx, Fy, Fz, Mx, My, Mz, shaft frame, about the apex [N, N m]
+
+
+class RotorArrays(NamedTuple):
+    """Everything the compiled rotor step reads and writes, built once per run by
+    :func:`rotor_arrays`."""
+
+    wind: WindGrid
+    disk: DiskArrays
+    memory: BemtMemory
+    geometry: RotorGeometry
+    kinematics: RotorKinematics
+    work: RotorWork
+
+
+class Drivetrain(NamedTuple):
+    inertia: float     # rotor inertia about the shaft, I_r of Eq. (9) [kg m^2]
+    gear: float        # gearbox ratio N [-]
+    efficiency: float  # generator efficiency [-]
+
+
+def rotor_arrays(disk: RotorDisk, wind: WindField, shaft_body: np.ndarray, apex_body: np.ndarray) -> RotorArrays:
+    """Fresh rotor arrays (BEMT memory cold, the rotor at rest at the reference pose) for a
+    rotor whose shaft frame in the platform frame is ``shaft_body`` and whose apex is at
+    ``apex_body`` from the reference point."""
+    body_points = body_sector_points(disk.sector_positions(), shaft_body, apex_body)
+    n_pts = body_points.shape[1]
+    geometry = RotorGeometry(body_points, np.array(apex_body, float), np.array(shaft_body, float),
+                             disk_area_weights(disk.r, disk.dr, disk.n_azimuth))
+    kinematics = RotorKinematics(body_points.copy(), np.zeros_like(body_points),
+                                 geometry.apex_body.reshape(3, 1).copy(), np.zeros(3), geometry.shaft_body.copy(),
+                                 np.empty((3, 3)))
+    work = RotorWork(np.empty((n_pts, 3)), sample_work(n_pts), np.empty((1, 3)), sample_work(1),
+                     np.empty((disk.n_radial, disk.n_azimuth, 3)), np.zeros(6))
+    return RotorArrays(wind.grid(), disk.arrays(), BemtState.empty(disk).memory(), geometry, kinematics, work)
 
 
 def check_wind_signal(signal: str) -> None:
     if signal not in WIND_SIGNALS:
-        raise ValueError(f"wind signal must be one of {WIND_SIGNALS}, got {signal!r}")
+        raise ModelError(f"wind signal must be one of {WIND_SIGNALS}, got {signal!r}")
 
 
 @njit
-def rotor_aero_step(t, omega, pitch, wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, sector_xyz,
-                    sector_vel, hub_xyz, rot, area_w, r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t,
-                    e_s, n_blades, rho, cl, cd, alpha0, inv_dalpha, phi_state, slope_state, warm, sectors,
-                    work, wind_in, offsets, weights, hub_wind, hub_off, hub_w, wind_shaft, hub):
-    """Wind at the sectors and the hub at time t, the relative inflow in the shaft frame
-    ``rot`` (shaft to inertial), then the BEMT at (omega, pitch).
+def rotor_aero_step(t, omega, pitch, warm, rotor):
+    """Wind at the sectors and the hub at time t, the relative inflow in the shaft frame,
+    then the BEMT at (omega, pitch) (``warm``: from the previous solution).
 
-    ``sector_xyz``, ``sector_vel`` (3, N_r N_theta) and ``hub_xyz`` (3, 1) are inertial
-    positions and velocities by axis. Writes the hub loads ``hub`` (6,) (shaft frame,
-    about the apex) and returns (hub-point u, disk-averaged u of Eq. 33), both of the
-    free wind, not relative to the moving rotor.
+    ``rotor`` is a :class:`RotorArrays` whose kinematics hold the sector and hub positions
+    and velocities. Writes the hub loads ``rotor.work.hub`` (6,) (shaft frame, about the
+    apex) and returns (hub-point u, disk-averaged u of Eq. 33), both of the free wind, not
+    relative to the moving rotor.
     """
-    n_r, n_t = phi_state.shape
-    sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, sector_xyz, wind_in, offsets, weights)
-    sample_field(wind_u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, hub_xyz, hub_wind, hub_off, hub_w)
+    kin, work = rotor.kinematics, rotor.work
+    area_w, sector_vel, rot = rotor.geometry.area_weights, kin.sector_vel, kin.rot
+    wind_in, wind_shaft = work.wind_in, work.wind_shaft
+    n_r, n_t = wind_shaft.shape[0], wind_shaft.shape[1]
+    sample_field(rotor.wind, t, kin.sector_xyz, wind_in, work.sector_sample)
+    sample_field(rotor.wind, t, kin.hub_xyz, work.hub_wind, work.hub_sample)
     ra = 0.0
     p = 0
     for i in range(n_r):
@@ -69,22 +126,35 @@ def rotor_aero_step(t, omega, pitch, wind_u, y0, inv_dy, z0, inv_dz, inv_dt, spe
             for k in range(3):
                 wind_shaft[i, j, k] = rot[0, k] * wx + rot[1, k] * wy + rot[2, k] * wz
             p += 1
-    disk_loads_kernel(wind_shaft, omega, pitch, r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s,
-                      n_blades, rho, cl, cd, alpha0, inv_dalpha, phi_state, slope_state, warm, sectors, work, hub)
-    return hub_wind[0, 0], ra
+    disk_loads_kernel(wind_shaft, omega, pitch, rotor.disk, rotor.memory, warm, work.hub)
+    return work.hub_wind[0, 0], ra
 
 
 @njit
-def rotor_pose(q, v, body_points, apex_body, shaft_body, platform_rot, sector_xyz, sector_vel, hub_xyz,
-               hub_vel, rot):
+def record_rotor(k, omega, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec):
+    """Row k of the rotor record (:data:`fowtsim.sim.state.ROTOR_CHANNELS` columns, SI)."""
+    rec[k, C_OMEGA] = omega
+    rec[k, C_PITCH] = pitch
+    rec[k, C_TORQUE] = torque
+    rec[k, C_POWER] = efficiency * torque * gear * omega
+    rec[k, C_THRUST] = hub[0]
+    rec[k, C_AERO_TORQUE] = hub[3]
+    rec[k, C_HH] = hh
+    rec[k, C_RA] = ra
+    rec[k, C_XDOT] = xdot
+    rec[k, C_REL] = hh - xdot
+
+
+@njit
+def rotor_pose(q, v, geometry, kinematics):
     """Sector and hub positions and velocities for platform pose q and rates v.
 
-    ``body_points`` (3, n) are the sector points and ``apex_body`` (3,) the rotor apex
-    relative to the reference point with the platform at rest; ``shaft_body`` (3, 3) is
-    the shaft frame in the platform frame (the tilt). Writes ``sector_xyz``,
-    ``sector_vel`` (3, n), ``hub_xyz`` (3, 1), ``hub_vel`` (3,) and ``rot`` = R R_tilt,
-    the shaft frame in inertial axes; ``platform_rot`` (3, 3) is work space.
+    ``geometry`` (:class:`RotorGeometry`) is the rotor with the platform at rest; writes
+    ``kinematics`` (:class:`RotorKinematics`): positions and velocities of the sectors and
+    the apex, and ``rot`` = R R_tilt, the shaft frame in inertial axes.
     """
+    body_points, apex_body, shaft_body = geometry.body_points, geometry.apex_body, geometry.shaft_body
+    sector_xyz, sector_vel, hub_xyz, hub_vel, rot, platform_rot = kinematics
     rotation_xyz(q[3], q[4], q[5], platform_rot)
     R = platform_rot
     wx, wy, wz = v[3], v[4], v[5]

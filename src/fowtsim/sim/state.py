@@ -1,8 +1,10 @@
-"""The single definition of the platform state layout and its output channels.
+"""The single definition of the state layout and of every output channel.
 
-y = (xi, xi_dot): xi = surge, sway, heave [m], roll, pitch, yaw [rad] about the
-reference point on the centreline at the still-water level; xi_dot their rates.
-Output channels use OpenFAST names and units.
+Platform state y = (xi, xi_dot) (12,): xi = surge, sway, heave [m], roll, pitch, yaw [rad]
+about the reference point on the centreline at the still-water level; xi_dot their rates.
+The turbine's state appends the rotor speed Omega [rad/s] (13,). Output channels carry
+OpenFAST's names and units; each names its column in the record array a time loop fills
+(SI units) and the scale from SI to the channel's unit.
 """
 
 from __future__ import annotations
@@ -16,16 +18,18 @@ from fowtsim.model.platform import DOF_NAMES
 N_DOF = 6
 POSITION = slice(0, 6)
 VELOCITY = slice(6, 12)
-N_STATE = 12
+N_STATE = 12           # the platform alone
+OMEGA = 12             # rotor speed in the turbine's state
+N_TURBINE_STATE = 13   # platform and rotor
 
 
 @dataclass(frozen=True)
 class Channel:
-    name: str
+    name: str       # as OpenFAST writes it where it has one
     units: str
     long_name: str
-    index: int
-    scale: float = 1.0
+    index: int      # column in the record array
+    scale: float = 1.0  # from the SI record to ``units``
 
 
 _DEG = float(np.rad2deg(1.0))
@@ -44,3 +48,41 @@ PLATFORM_CHANNELS = (
     Channel("PtfmRVzi", "deg/s", "platform yaw rate", 11, _DEG),
 )
 DOF_CHANNEL = dict(zip(DOF_NAMES, (c.name for c in PLATFORM_CHANNELS[:6])))
+WAVE_CHANNEL = Channel("Wave1Elev", "m", "wave elevation at the platform reference point", 0)
+
+
+def fairlead_channels(n_lines: int) -> tuple[Channel, ...]:
+    """``FairTen1..n`` [kN] from a tension record (n_steps + 1, n_lines) [N]."""
+    return tuple(Channel(f"FairTen{i + 1}", "kN", f"fairlead tension, line {i + 1}", i, 1e-3) for i in range(n_lines))
+
+# columns of the rotor record (both turbine loops fill the same layout)
+(C_OMEGA, C_PITCH, C_TORQUE, C_POWER, C_THRUST, C_AERO_TORQUE, C_HH, C_RA, C_WIND_OP, C_XDOT,
+ C_REL) = range(11)
+N_ROTOR_RECORD = 11
+ROTOR_CHANNELS = (
+    Channel("RotSpeed", "rpm", "rotor speed", C_OMEGA, 30.0 / np.pi),
+    Channel("BldPitch1", "deg", "blade pitch", C_PITCH, _DEG),
+    Channel("GenTq", "kN m", "generator torque", C_TORQUE, 1e-3),
+    Channel("GenPwr", "kW", "generator power", C_POWER, 1e-3),
+    Channel("RotThrust", "kN", "rotor thrust (along the shaft)", C_THRUST, 1e-3),
+    Channel("RotTorq", "kN m", "aerodynamic rotor torque", C_AERO_TORQUE, 1e-3),
+    Channel("Wind1VelX", "m/s", "hub-height wind (HHwind)", C_HH),
+    Channel("RAwind", "m/s", "rotor-disk-averaged wind (Eq. 33)", C_RA),
+    Channel("WindOp", "m/s", "operating-point wind of the paper's controller (NaN for other controllers)",
+            C_WIND_OP),
+)
+FLOATING_ROTOR_CHANNELS = ROTOR_CHANNELS + (
+    Channel("HubTVxi", "m/s", "hub fore-aft velocity (Eq. 23)", C_XDOT),
+    Channel("RelWindX", "m/s", "relative wind at the hub, HHwind minus hub fore-aft velocity", C_REL),
+)
+ROTOR_LOAD_CHANNELS = tuple(
+    Channel(name, "kN" if k < 3 else "kN m", "rotor load on the platform reference point, inertial axes", k, 1e-3)
+    for k, name in enumerate(("RotFxi", "RotFyi", "RotFzi", "RotMxi", "RotMyi", "RotMzi")))
+
+
+def channel_variables(channels, record: np.ndarray, n_rows: int | None = None, prefix: str = "") -> dict:
+    """Dataset variables (time series with units and long names) of ``channels`` from the
+    columns of ``record`` (its first ``n_rows`` rows)."""
+    rows = slice(None) if n_rows is None else slice(0, n_rows)
+    return {c.name: (("time",), record[rows, c.index] * c.scale, {"units": c.units, "long_name": prefix + c.long_name})
+            for c in channels}

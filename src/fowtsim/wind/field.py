@@ -17,14 +17,36 @@ Sampling conventions
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from fowtsim._numerics import njit
+from fowtsim.errors import ModelError
 
 
-class WindFieldError(ValueError):
+class WindFieldError(ModelError):
     """A wind field that cannot serve the requested use (names what is wrong)."""
+
+
+class WindGrid(NamedTuple):
+    """A full field as :func:`sample_field` reads it (built by :meth:`WindField.grid`)."""
+
+    u: np.ndarray      # (nt, nz, ny, 3) velocities u, v, w [m/s], float32 or float64, C order
+    y0: float          # first lateral coordinate [m]
+    inv_dy: float      # 1 / lateral spacing [1/m] (0 for a single column)
+    z0: float          # first height [m]
+    inv_dz: float      # 1 / vertical spacing [1/m] (0 for a single row)
+    inv_dt: float      # 1 / time step [1/s]
+    speed: float       # propagation speed of the frozen field [m/s]
+    periodic: bool     # the field repeats after nt dt
+
+
+class SampleWork(NamedTuple):
+    """Work arrays of :func:`sample_field` for n points (:func:`sample_work`)."""
+
+    offsets: np.ndarray  # (n,) int64 offset of each point's first corner in the flat field
+    weights: np.ndarray  # (5, n) corner weights in z and time, then the weight in y
 
 
 @dataclass(frozen=True)
@@ -97,27 +119,28 @@ class WindField:
         if work is None:
             work = sample_work(n)
             self._work[n] = work
-        sample_field(*self.kernel_args(), float(t), xyz, out, *work)
+        sample_field(self.grid(), float(t), xyz, out, work)
         return out
 
-    def kernel_args(self) -> tuple:
-        """The leading arguments of :func:`sample_field` for this field."""
-        return (self.u, self.y[0], _inv_step(self.y), self.z[0], _inv_step(self.z), 1.0 / self.dt,
-                self.propagation_speed, self.periodic)
+    def grid(self) -> WindGrid:
+        """The field as the compiled interpolation reads it."""
+        return WindGrid(self.u, float(self.y[0]), _inv_step(self.y), float(self.z[0]), _inv_step(self.z),
+                        1.0 / self.dt, float(self.propagation_speed), bool(self.periodic))
 
 
 def _inv_step(c: np.ndarray) -> float:
     return 1.0 / (c[1] - c[0]) if c.size > 1 else 0.0
 
 
-def sample_work(n_points: int) -> tuple[np.ndarray, np.ndarray]:
-    """Work arrays of :func:`sample_field` for ``n_points`` points: offsets and weights."""
-    return np.empty(n_points, np.int64), np.empty((5, n_points))
+def sample_work(n_points: int) -> SampleWork:
+    """Work arrays of :func:`sample_field` for ``n_points`` points."""
+    return SampleWork(np.empty(n_points, np.int64), np.empty((5, n_points)))
 
 
 @njit(fastmath=True)
-def sample_field(u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, xyz, out, offsets, weights):
-    """Compiled interpolation of a full field at time ``t``; writes ``out`` (n, 3).
+def sample_field(grid, t, xyz, out, work):
+    """Compiled interpolation of the field ``grid`` (:class:`WindGrid`) at time ``t``;
+    writes ``out`` (n, 3).
 
     ``xyz`` (3, n) holds the points' x, y and z coordinates, one row per axis, so that the
     first pass reads unit-stride rows. Two passes: the first turns positions into the
@@ -125,12 +148,14 @@ def sample_field(u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic, t, xyz, out
     it vectorises); the second gathers, for each point, the four runs of six values (u, v,
     w at y_j and y_j+1) of its two z rows in its two time planes. Indices are unsigned so
     that no negative-index wraparound is compiled into the gathers (they are non-negative
-    by construction); that check alone cost a third of the time. ``offsets`` (n,) int64 and
-    ``weights`` (5, n) are work arrays (:func:`sample_work`). fastmath is safe here: every
+    by construction); that check alone cost a third of the time. ``work`` is a
+    :class:`SampleWork` for n points. fastmath is safe here: every
     quantity is finite. The arithmetic is float64 whatever the field's precision.
     Positions outside the grid are clamped to its edges; a periodic field wraps in time,
     a non-periodic one holds its first and last planes.
     """
+    u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic = grid
+    offsets, weights = work
     nt, nz, ny = u.shape[0], u.shape[1], u.shape[2]
     flat = u.reshape(-1)  # C-contiguous: components adjacent, then y, z, time
     row = ny * 3
