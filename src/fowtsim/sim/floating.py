@@ -92,7 +92,7 @@ class Records(NamedTuple):
     tension: np.ndarray  # (n_steps + 1, n_lines) fairlead tensions [N]
 
 
-@njit
+@njit(inline="always")  # called with the whole RotorArrays: a call level more cost 15 % of a step
 def floating_rotor(t, y, pitch, torque, scale, warm, rotor, gear, rotor_force):
     """Rotor pose, inflow and BEMT for state y at time t; writes the rotor's loads on the
     platform ``rotor_force`` (6,) and returns (HHwind, RAwind, hub fore-aft velocity).
