@@ -33,6 +33,7 @@ bench: $(VENV)/.installed
 	$(PY) benchmarks/bench_wind.py
 	$(PY) benchmarks/bench_fixed.py
 	$(PY) benchmarks/bench_floating.py
+	$(PY) benchmarks/bench_rosco.py
 
 clean:
 	rm -rf $(VENV) $(OUT)

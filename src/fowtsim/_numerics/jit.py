@@ -16,6 +16,7 @@ it is.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 from pathlib import Path
@@ -60,3 +61,18 @@ def njit(func: Callable | None = None, /, **kwargs: Any) -> Callable:
     if func is None:
         return numba.njit(**kwargs)
     return numba.njit(**kwargs)(func)
+
+
+def dispatch_on_first(stub: Callable, implementations: dict[type, Callable]) -> Callable:
+    """Make ``stub`` callable from compiled code, with the implementation chosen when the
+    caller is compiled by the NamedTuple class of its first argument (a model choice made
+    before the kernel is compiled, not a mode flag inside it). Each implementation is a
+    plain Python function with ``stub``'s parameters; numba compiles it in place."""
+    from numba.extending import overload
+
+    @functools.wraps(stub)  # numba reads the typing function's signature: the stub's
+    def select(*args):
+        return implementations.get(getattr(args[0], "instance_class", None))
+
+    overload(stub)(select)
+    return stub

@@ -19,6 +19,11 @@ state in the library itself and refuses a second initialisation of a loaded libr
 each controller loads its own copy of ``libdiscon.so`` from that folder (ROSCO's own
 tests do the same): several controllers can run one after another or side by side in
 one process.
+
+The time loops call ROSCO from compiled code (:func:`rosco_step` with the
+:class:`RoscoArrays` of :meth:`RoscoController.packed`: the library's ``DISCON`` is a
+plain C function that numba calls through its address, passed as an argument so the
+loops stay cached); :meth:`RoscoController.step` is the same call from Python.
 """
 
 from __future__ import annotations
@@ -29,15 +34,69 @@ import re
 import shutil
 import tempfile
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
+from fowtsim._numerics import njit
 from fowtsim.control.schedule import ControlError
 from fowtsim.errors import DependencyError, SimulationError
 
 ROSCO_INSTALL = "pip install --no-deps rosco==2.10.6"
 _AVR_SIZE = 500
 _CHAR_BUFFER = 500
+# DISCON(float *avrSWAP, int *aviFAIL, char *accINFILE, char *avcOUTNAME, char *avcMSG)
+_DISCON_TYPE = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p,
+                                ctypes.c_void_p)
+# slots of RoscoArrays.values
+V_DT, V_GEAR, V_EFFICIENCY, V_PITCH, V_TORQUE, V_FORE_AFT_ACC, V_ROT_ACC = range(7)
+
+
+class RoscoArrays(NamedTuple):
+    """One ROSCO instance as :func:`rosco_step` calls it."""
+
+    discon: object        # the library's DISCON, a ctypes function of void pointers
+    avr: np.ndarray       # (500,) float32 avrSWAP exchange array
+    fail: np.ndarray      # (1,) int32 aviFAIL (< 0: ROSCO failed)
+    infile: np.ndarray    # DISCON.IN path, NUL-terminated bytes (uint8)
+    outname: np.ndarray   # output root name, NUL-terminated bytes
+    message: np.ndarray   # (1000,) uint8 ROSCO's message buffer
+    values: np.ndarray    # (7,) float64: dt [s], gear ratio, efficiency, measured pitch [rad],
+    #                       torque [N m], tower-top fore-aft [m/s^2] and rotational [rad/s^2] acceleration
+
+
+@njit
+def rosco_step(status, time, rotor_speed, wind_speed, rosco):
+    """One DISCON call with the measurements of the rigid model (module docstring); the
+    pitch [rad] and generator torque [N m] commands become the measured ones of the next
+    call. Returns ROSCO's aviFAIL (< 0: failed, the message is in ``rosco.message``)."""
+    a, v = rosco.avr, rosco.values
+    a[0] = status
+    a[1] = time
+    a[2] = v[V_DT]
+    a[3] = v[V_PITCH]
+    a[32] = v[V_PITCH]
+    a[33] = v[V_PITCH]
+    a[14] = v[V_EFFICIENCY] * v[V_TORQUE] * v[V_GEAR] * rotor_speed
+    a[19] = rotor_speed * v[V_GEAR]
+    a[20] = rotor_speed
+    a[22] = v[V_TORQUE]
+    a[23] = 0.0
+    a[26] = wind_speed
+    a[36] = 0.0
+    a[52] = v[V_FORE_AFT_ACC]
+    a[60] = 3
+    a[82] = v[V_ROT_ACC]
+    a[48] = rosco.infile.size - 1
+    a[49] = rosco.infile.size - 1
+    a[50] = rosco.outname.size - 1
+    a[51] = _CHAR_BUFFER
+    rosco.discon(a.ctypes.data, rosco.fail.ctypes.data, rosco.infile.ctypes.data, rosco.outname.ctypes.data,
+                 rosco.message.ctypes.data)
+    if status > 0:
+        v[V_PITCH] = a[41]
+        v[V_TORQUE] = a[46]
+    return rosco.fail[0]
 
 
 def rosco_library() -> Path:
@@ -100,71 +159,61 @@ class RoscoController:
         shutil.copy2(source_lib, private_lib)
         lib = ctypes.CDLL(str(private_lib))
         self._lib = lib
-        self._fn = lib.DISCON
-        self._fn.argtypes = [ctypes.POINTER(ctypes.c_float), ctypes.POINTER(ctypes.c_int32),
-                             ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p]
-        self._infile = str(self.discon_in).encode()
-        self._outname = str(Path(self._folder.name) / "rosco").encode()
-        self._msg = ctypes.create_string_buffer(1000)
-        self._fail = ctypes.c_int32(0)
-        self.avr = np.zeros(_AVR_SIZE, np.float32)
-        self.fore_aft_acceleration = 0.0
-        self.rotational_acceleration = 0.0
-        self.pitch = 0.0
-        self.torque = 0.0
+        self._discon = _DISCON_TYPE(ctypes.cast(lib.DISCON, ctypes.c_void_p).value)
+        infile, outname = str(self.discon_in).encode(), str(Path(self._folder.name) / "rosco").encode()
+        self.values = np.zeros(7)
+        self.values[[V_DT, V_GEAR, V_EFFICIENCY]] = self.dt, self.gear, self.efficiency
+        self._arrays = RoscoArrays(self._discon, np.zeros(_AVR_SIZE, np.float32), np.zeros(1, np.int32),
+                                   np.frombuffer(infile + b"\0", np.uint8).copy(),
+                                   np.frombuffer(outname + b"\0", np.uint8).copy(), np.zeros(1000, np.uint8),
+                                   self.values)
+        self.avr = self._arrays.avr
+
+    @property
+    def pitch(self) -> float:
+        return float(self.values[V_PITCH])
+
+    @property
+    def torque(self) -> float:
+        return float(self.values[V_TORQUE])
+
+    def packed(self) -> RoscoArrays:
+        """The arrays the compiled loops call ROSCO with (shared with this object)."""
+        return self._arrays
 
     def set_platform_motion(self, fore_aft_acceleration: float, rotational_acceleration: float) -> None:
         """Tower-top fore-aft [m/s^2] and nacelle rotational [rad/s^2] accelerations."""
-        self.fore_aft_acceleration = float(fore_aft_acceleration)
-        self.rotational_acceleration = float(rotational_acceleration)
+        self.values[V_FORE_AFT_ACC] = fore_aft_acceleration
+        self.values[V_ROT_ACC] = rotational_acceleration
+
+    def failure_message(self) -> str:
+        """ROSCO's message of its last call."""
+        return bytes(self._arrays.message).split(b"\0", 1)[0].decode(errors="replace").strip()
 
     def _call(self, status: int, time: float, rotor_speed: float, wind_speed: float) -> None:
-        a = self.avr
-        a[0] = status
-        a[1] = time
-        a[2] = self.dt
-        a[3] = a[32] = a[33] = self.pitch
-        a[14] = self.efficiency * self.torque * self.gear * rotor_speed
-        a[19] = rotor_speed * self.gear
-        a[20] = rotor_speed
-        a[22] = self.torque
-        a[23] = 0.0
-        a[26] = wind_speed
-        a[36] = 0.0
-        a[52] = self.fore_aft_acceleration
-        a[60] = 3
-        a[82] = self.rotational_acceleration
-        a[48] = len(self._infile)
-        a[49] = len(self._infile)
-        a[50] = len(self._outname)
-        a[51] = _CHAR_BUFFER
-        self._fn(a.ctypes.data_as(ctypes.POINTER(ctypes.c_float)), ctypes.byref(self._fail),
-                 self._infile, self._outname, self._msg)
-        if self._fail.value < 0:
-            raise SimulationError(f"ROSCO failed at t = {time:.3f} s: {self._msg.value.decode(errors='replace').strip()}")
+        if rosco_step(status, float(time), float(rotor_speed), float(wind_speed), self._arrays) < 0:
+            raise SimulationError(f"ROSCO failed at t = {time:.3f} s: {self.failure_message()}")
 
     def reset(self, time: float, rotor_speed: float, pitch: float, torque: float) -> None:
         self.avr[:] = 0.0
-        self.pitch, self.torque = float(pitch), float(torque)
+        self.values[V_PITCH], self.values[V_TORQUE] = pitch, torque
         self._call(0, time, rotor_speed, 10.0)
 
     def step(self, time: float, rotor_speed: float, wind_speed: float, hub_velocity: float = 0.0,
              pitch: float | None = None, torque: float | None = None):
         """One ROSCO call; the measured pitch and torque default to the last commands."""
         if pitch is not None:
-            self.pitch = float(pitch)
+            self.values[V_PITCH] = pitch
         if torque is not None:
-            self.torque = float(torque)
+            self.values[V_TORQUE] = torque
         self._call(1, time, rotor_speed, wind_speed)
-        self.pitch = float(self.avr[41])
-        self.torque = float(self.avr[46])
         return self.pitch, self.torque
 
     def close(self) -> None:
         if self._folder is not None:
             try:
                 self._call(-1, float(self.avr[1]), float(self.avr[20]), float(self.avr[26]))
-            except ControlError:
+            except SimulationError:
                 pass
             self._folder.cleanup()
             self._folder = None

@@ -21,10 +21,10 @@ import xarray as xr
 from fowtsim._numerics import njit
 from fowtsim.aero.rotor import RotorDisk
 from fowtsim.aero.steady import shaft_to_inertial
-from fowtsim.control import controller as ck
 from fowtsim.control.strategies import PaperController
 from fowtsim.errors import SimulationError
 from fowtsim.model.turbine import Turbine
+from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.rotor import Drivetrain, check_wind_signal, record_rotor, rotor_aero_step, rotor_arrays
 from fowtsim.sim.state import C_WIND_OP, N_ROTOR_RECORD, ROTOR_CHANNELS, channel_variables
 from fowtsim.wind.field import WindField
@@ -33,25 +33,24 @@ from fowtsim.wind.field import WindField
 def fixed_loop(n_steps, dt, omega0, drive, hub_signal_weight, rotor, controller, out):
     """The compiled loop with the paper's controller; ``rotor`` is the
     :class:`fowtsim.sim.rotor.RotorArrays` of the rotor at rest, ``drive`` its
-    :class:`fowtsim.sim.rotor.Drivetrain`, ``controller`` the paper's
-    (:class:`fowtsim.control.controller.ControllerArrays`). Returns the number of steps
-    recorded."""
+    :class:`fowtsim.sim.rotor.Drivetrain`, ``controller`` a compiled one
+    (:mod:`fowtsim.sim.control`: the paper's or ROSCO). Returns the number of steps
+    recorded (fewer: the rotor ran away, or the controller failed)."""
     inertia, gear, efficiency = drive
-    cstate = controller.state
     cmd = np.zeros(4)
     omega = omega0
     f_prev = 0.0
     hub = rotor.work.hub
     for n in range(n_steps + 1):
-        pitch = cstate[ck.S_PITCH]
-        torque = cstate[ck.S_TORQUE]
+        pitch, torque = current_commands(controller)
         hh, ra = rotor_aero_step(n * dt, omega, pitch, n > 0, rotor)
         signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
         record_rotor(n, omega, pitch, torque, efficiency, gear, hub, hh, ra, 0.0, out)
         if not np.isfinite(hub[3]) or not (omega > 0.0) or omega > 10.0:
             return n
         # the controller sees this step's measurements; its commands act from the next step
-        ck.controller_step(omega, signal, 0.0, controller, cmd)
+        if controller_command(controller, n * dt, omega, signal, 0.0, 0.0, 0.0, cmd) < 0:
+            return n
         out[n, C_WIND_OP] = cmd[2]
         f = (hub[3] - gear * torque) / inertia
         omega, f_prev = _advance(omega, f, f_prev, dt, n)
@@ -97,7 +96,7 @@ class FixedTurbine:
         rotor = rotor_arrays(self.disk, self.wind, self.shaft, self.apex)
         hub_weight = 1.0 if self.wind_signal == "hub" else 0.0
         self.controller.reset(0.0, rotor_speed, pitch, torque)
-        if isinstance(self.controller, PaperController):
+        if compiled_controller(self.controller):
             done = fixed_loop(n_steps, self.dt, float(rotor_speed), self.drivetrain(), hub_weight, rotor,
                               self.controller.packed(), out)
         else:

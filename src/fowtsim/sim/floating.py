@@ -46,6 +46,7 @@ from fowtsim.sim.integrators import AB, AM, HISTORY, abm_correct, abm_predict, p
 from fowtsim.sim.platform import (RUNAWAY, LoadWork, PlatformModel, PlatformState, SimulationUnstable, _derivative,
                                   platform_initial_loads, platform_loads, platform_state, step_loads,
                                   wave_ramp_factor)
+from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.rotor import (Drivetrain, body_sector_points, check_wind_signal, record_rotor, rotor_aero_step,
                                rotor_arrays, rotor_platform_loads, rotor_pose)
 from fowtsim.sim.state import C_WIND_OP, FLOATING_ROTOR_CHANNELS as ROTOR_CHANNELS
@@ -56,7 +57,8 @@ from fowtsim.wind.field import WindField
 MAX_ROTOR_SPEED = 10.0  # rad/s: beyond this the rotor has run away
 
 STATUS_TEXT = {1: "non-finite or runaway platform state", 2: "a mooring line failed to converge",
-               3: "rotor speed out of range (stalled or run away) or non-finite rotor loads"}
+               3: "rotor speed out of range (stalled or run away) or non-finite rotor loads",
+               4: "the controller failed"}
 
 
 class Forcing(NamedTuple):
@@ -165,19 +167,23 @@ def _record(k, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec):
 
 @njit
 def floating_loop(first, last, dt, state, forcing, platform, rotor, drive, work, rec, controller, hub_signal_weight):
-    """Steps first -> last with the paper's controller (:class:`ControllerArrays`) in the
-    loop. Returns (steps done, status)."""
+    """Steps first -> last with a compiled controller in the loop (the paper's
+    :class:`ControllerArrays` or ROSCO's :class:`RoscoArrays`: see :mod:`fowtsim.sim.control`).
+    Returns (steps done, status); status 4: the controller failed."""
     cmd = np.zeros(4)
-    cstate = controller.state
-    y = state.y
+    y, f_hist = state.y, state.f_hist
+    apex_height = rotor.geometry.apex_body[2]
     for n in range(first, last):
-        pitch = cstate[ck.S_PITCH]
-        torque = cstate[ck.S_TORQUE]
+        pitch, torque = current_commands(controller)
         status, hh, ra, xdot = floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, work, rec)
         if status != 0:
             return n + 1 - first, status
         signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
-        ck.controller_step(y[OMEGA], signal, xdot, controller, cmd)
+        # ROSCO's floating feedback reads the nacelle accelerations (the newest derivative)
+        acc = f_hist[0]
+        if controller_command(controller, (n + 1) * dt, y[OMEGA], signal, xdot, acc[6] + apex_height * acc[10],
+                              acc[10], cmd) < 0:
+            return n + 1 - first, 4
         rec.rotor[n + 1, C_WIND_OP] = cmd[2]
     return last - first, 0
 
@@ -263,8 +269,8 @@ class FloatingTurbine:
         its mass is the whole system's, RNA and tower included.
     disk : the rotor discretised into sectors.
     wind : the wind field; it must cover the rotor at rest.
-    controller : a :class:`PaperController` (compiled loop) or any object with
-        ``reset``/``step`` (ROSCO, a user's controller; stepped from Python).
+    controller : a :class:`PaperController` or ROSCO (compiled loop) or any object with
+        ``reset``/``step`` (a user's controller; stepped from Python).
     wind_signal : ``"rotor_average"`` (RAwind) or ``"hub"`` (HHwind) for the controller.
     thrust_ramp : the rotor loads on the platform are ramped in over this time [s] with
         (1 - cos)/2, from the equilibrium without them (the paper's Fig. 13 uses 100 s);
@@ -285,7 +291,7 @@ class FloatingTurbine:
         check_wind_signal(self.wind_signal)
         if self.thrust_ramp < 0:
             raise ModelError(f"thrust ramp must be >= 0 s, got {self.thrust_ramp}")
-        if isinstance(self.controller, PaperController) and abs(self.controller.dt - self.platform.dt) > 1e-12:
+        if compiled_controller(self.controller) and abs(self.controller.dt - self.platform.dt) > 1e-12:
             raise ModelError(f"controller time step {self.controller.dt} s differs from the simulation step "
                              f"{self.platform.dt} s")
         self.rotor = RotorOnPlatform(self.turbine, self.disk, self.wind)
@@ -351,7 +357,7 @@ class FloatingTurbine:
                 done = self._python_loop(run, pitch, torque, progress)
             else:
                 self._initial(run, pitch, torque)
-                if isinstance(self.controller, PaperController):
+                if compiled_controller(self.controller):
                     done = self._compiled_loop(run, progress, chunk)
                 else:
                     done = self._python_loop(run, pitch, torque, progress, initialised=True)
@@ -373,7 +379,10 @@ class FloatingTurbine:
 
     def _fail(self, status: int, step: int, y: np.ndarray):
         t = step * self.platform.dt
-        raise SimulationUnstable(f"simulation unstable at t = {t:.3f} s: {STATUS_TEXT[status]}; platform state "
+        what = STATUS_TEXT[status]
+        if status == 4 and hasattr(self.controller, "failure_message"):
+            what += f" ({self.controller.failure_message()})"
+        raise SimulationUnstable(f"simulation unstable at t = {t:.3f} s: {what}; platform state "
                                  f"{np.array2string(y[:6], precision=4)}, rotor speed {y[OMEGA]:.4f} rad/s",
                                  t, y.copy(), step=step)
 
