@@ -57,22 +57,29 @@ def build_floating(case: FloatingTurbineCase, source: Path | None = None) -> tup
     return sim, initial_operating_point(schedule, turbine, mean)
 
 
-def run_floating_case(case: FloatingTurbineCase, out_dir: str | Path | None = None,
-                      source: Path | None = None, progress=None) -> FloatingRun:
-    """Simulate a floating-turbine case; write ``<name>.nc``, ``<name>_statistics.csv``
-    and ``<name>.png`` (platform pitch, rotor speed, blade pitch, thrust: Figs. 13, 15)."""
-    sim, op = build_floating(case, source)
-    model = sim.platform
+def run_start(case: FloatingTurbineCase, sim: FloatingTurbine, op) -> tuple[np.ndarray, np.ndarray | None, dict]:
+    """Where a case's run starts (the equilibrium plus the case's initial offset), its
+    external load series and its metadata."""
     ini = case.initial
     offset = np.array([ini.surge, ini.sway, ini.heave, *np.deg2rad([ini.roll, ini.pitch, ini.yaw])])
     q_eq = sim.initial_pose(op.rotor_speed, op.pitch, op.generator_torque)
     meta = {"case": case.name, "case_json": case.model_dump_json(), "mass_preset": case.mass,
             "mean_wind_speed": float(case.wind.mean if case.wind.mean is not None else sim.wind.propagation_speed),
             "rated_rotor_speed_rpm": sim.turbine.limits.rated_rotor_speed * 30 / np.pi}
+    return q_eq + offset, _external_series(case, sim.platform.n_steps, sim.platform.dt), meta
+
+
+def run_floating_case(case: FloatingTurbineCase, out_dir: str | Path | None = None,
+                      source: Path | None = None, progress=None) -> FloatingRun:
+    """Simulate a floating-turbine case; write ``<name>.nc``, ``<name>_statistics.csv``
+    and ``<name>.png`` (platform pitch, rotor speed, blade pitch, thrust: Figs. 13, 15)."""
+    sim, op = build_floating(case, source)
+    model = sim.platform
+    q0, external, meta = run_start(case, sim, op)
     out = Path(out_dir) if out_dir is not None else None
     try:
-        ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q_eq + offset,
-                     external_force=_external_series(case, model.n_steps, model.dt), meta=meta, progress=progress)
+        ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q0, external_force=external, meta=meta,
+                     progress=progress)
     except SimulationUnstable as exc:
         save_partial(exc, out, case.name)
         raise

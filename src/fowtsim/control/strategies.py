@@ -154,5 +154,10 @@ class PaperController:
         kernel.controller_step(rotor_speed, wind_speed, hub_velocity, self.packed(), self.out)
         return float(self.out[0]), float(self.out[1])
 
+    @property
+    def operating_point_wind(self) -> float:
+        """The operating-point wind V_op of the last step [m/s] (the ``WindOp`` channel)."""
+        return float(self.out[2])
+
     def packed(self) -> kernel.ControllerArrays:
         return kernel.ControllerArrays(self.grid, self.table, self.param, self.state)

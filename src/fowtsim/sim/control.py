@@ -77,6 +77,10 @@ class PythonStepped:
              pitch: float | None = None, torque: float | None = None):
         return self.controller.step(time, rotor_speed, wind_speed, hub_velocity, pitch, torque)
 
+    @property
+    def operating_point_wind(self) -> float:
+        return float(getattr(self.controller, "operating_point_wind", math.nan))
+
     def set_platform_motion(self, fore_aft_acceleration: float, rotational_acceleration: float) -> None:
         motion = getattr(self.controller, "set_platform_motion", None)
         if motion is not None:

@@ -320,15 +320,12 @@ class FloatingTurbine:
         return self.steady_pose(rotor_speed, pitch, torque)
 
     # -- running -----------------------------------------------------------------------
-    def run(self, rotor_speed: float, pitch: float, torque: float, q0: np.ndarray | None = None,
-            v0: np.ndarray | None = None, external_force: np.ndarray | None = None, meta: dict | None = None,
-            progress=None, chunk: int = 5000) -> xr.Dataset:
-        """Simulate the platform model's duration from rotor speed [rad/s], pitch [rad] and
-        generator torque [N m]; the platform starts at rest at ``q0`` (default: the static
-        equilibrium under the steady rotor loads, or without them when the thrust is
-        ramped in). Raises :class:`SimulationUnstable` with the results up to the failure
-        in ``.partial``."""
-        started = _time.perf_counter()
+    def prepare(self, rotor_speed: float, pitch: float, torque: float, q0: np.ndarray | None = None,
+                v0: np.ndarray | None = None, external_force: np.ndarray | None = None,
+                meta: dict | None = None) -> tuple[_Run, dict]:
+        """The arrays of a run from rotor speed [rad/s], pitch [rad] and generator torque
+        [N m], the platform at rest at ``q0`` (default: :meth:`initial_pose`), and its
+        metadata; the controller is reset."""
         model = self.platform
         n = model.n_steps
         if q0 is None:
@@ -352,15 +349,26 @@ class FloatingTurbine:
                     thrust_ramp=self.thrust_ramp, n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth,
                     platform=model.platform.name, waves=model.waves.description, dt=model.dt,
                     drag_model=model.drag_model, mooring_model=model.mooring_model)
+        return run, meta
+
+    def run(self, rotor_speed: float, pitch: float, torque: float, q0: np.ndarray | None = None,
+            v0: np.ndarray | None = None, external_force: np.ndarray | None = None, meta: dict | None = None,
+            progress=None, chunk: int = 5000) -> xr.Dataset:
+        """Simulate the platform model's duration from rotor speed [rad/s], pitch [rad] and
+        generator torque [N m]; the platform starts at rest at ``q0`` (default: the static
+        equilibrium under the steady rotor loads, or without them when the thrust is
+        ramped in). Raises :class:`SimulationUnstable` with the results up to the failure
+        in ``.partial``."""
+        started = _time.perf_counter()
+        model = self.platform
+        run, meta = self.prepare(rotor_speed, pitch, torque, q0, v0, external_force, meta)
+        rec = run.records
         try:
-            if model.mooring_model == "moordyn":
-                done = self._python_loop(run, pitch, torque, progress)
-            else:
+            if model.mooring_model != "moordyn" and compiled_controller(self.controller):
                 self._initial(run, pitch, torque)
-                if compiled_controller(self.controller):
-                    done = self._compiled_loop(run, progress, chunk)
-                else:
-                    done = self._python_loop(run, pitch, torque, progress, initialised=True)
+                done = self._compiled_loop(run, progress, chunk)
+            else:
+                done = self._python_loop(run, pitch, torque, progress)
         except SimulationUnstable as exc:
             exc.partial = self._dataset(rec, exc.step, meta)
             raise
@@ -402,51 +410,20 @@ class FloatingTurbine:
                 progress(k, model.n_steps)
         return k
 
-    def _python_loop(self, run: _Run, pitch, torque, progress, initialised: bool = False) -> int:
-        """Each step from Python: a controller with ``step`` (ROSCO, a user's), and/or
-        MoorDyn lines advanced to the predicted state, their loads through ``external``."""
-        model = self.platform
-        dt = model.dt
-        st, rec = run.state, run.records
-        pitch, torque = float(pitch), float(torque)
-        moordyn = None
-        if model.mooring_model == "moordyn":
-            from fowtsim.mooring.moordyn_bridge import MoorDynMooring
+    def _python_loop(self, run: _Run, pitch, torque, progress) -> int:
+        """Each step from Python (a controller without arrays, MoorDyn lines): the same
+        :class:`fowtsim.sim.stepper.FloatingStepper` the step API uses."""
+        from fowtsim.sim.stepper import FloatingStepper
 
-            moordyn = MoorDynMooring(model.platform.mooring, dt_mooring=self.moordyn_dt)
-        rosco_motion = getattr(self.controller, "set_platform_motion", None)
-        y_pred = np.empty(N_STATE)
+        stepper = FloatingStepper(self, run, pitch, torque)
         try:
-            if moordyn is not None:
-                external = run.forcing.external.copy()
-                external[0] += moordyn.initialise(st.y[:6], st.y[6:12])
-                run = run._replace(forcing=run.forcing._replace(external=external))
-                rec.tension[0] = moordyn.fairlead_tensions()
-            if not initialised:
-                self._initial(run, pitch, torque)
-            external = run.forcing.external
-            for n in range(model.n_steps):
-                if moordyn is not None:
-                    abm_predict(st.y, st.f_hist, int(st.counters[0]), dt, AB, y_pred)
-                    external[n + 1] += moordyn.step(y_pred[:6], y_pred[6:12], n * dt, dt)
-                status, hh, ra, xdot = floating_step(n, dt, st, pitch, torque, run.forcing, run.platform, run.rotor,
-                                                     run.drive, run.work, rec)
-                if moordyn is not None:
-                    rec.tension[n + 1] = moordyn.fairlead_tensions()
-                if status:
-                    self._fail(status, n + 1, st.y)
-                signal = hh if self.wind_signal == "hub" else ra
-                if rosco_motion is not None:
-                    acc = st.f_hist[0]
-                    rosco_motion(acc[6] + self.apex_body[2] * acc[10], acc[10])
-                new = self.controller.step((n + 1) * dt, st.y[OMEGA], signal, xdot, pitch, torque)
-                pitch, torque = float(new[0]), float(new[1])
+            for n in range(self.platform.n_steps):
+                stepper.step()
                 if progress is not None and (n + 1) % 200 == 0:
-                    progress(n + 1, model.n_steps)
+                    progress(n + 1, self.platform.n_steps)
         finally:
-            if moordyn is not None:
-                moordyn.close()
-        return model.n_steps
+            stepper.close()
+        return self.platform.n_steps
 
     def _dataset(self, rec: Records, n_done: int, meta: dict) -> xr.Dataset:
         ds = platform_dataset(self.platform, rec.y[:, :12], rec.tension, n_done, meta)

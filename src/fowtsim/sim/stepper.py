@@ -1,0 +1,98 @@
+"""The floating turbine advanced one step at a time from Python: the path of a controller
+without compiled arrays (a user's class) and of MoorDyn lines, and the step API of
+:class:`fowtsim.cases.simulation.Simulation` for control research.
+
+Each :meth:`FloatingStepper.step` is the compiled :func:`fowtsim.sim.floating.floating_step`
+(the same ABM4 step as the compiled loop), MoorDyn advanced to the predicted state before
+it, then the controller's ``step`` with the new measurements; commands given with
+:meth:`FloatingStepper.command` replace the controller's for the next step.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from fowtsim.sim.floating import FloatingTurbine, floating_step
+from fowtsim.sim.integrators import AB, abm_predict
+from fowtsim.sim.state import C_WIND_OP, N_TURBINE_STATE, OMEGA
+
+
+class FloatingStepper:
+    """Steps the run ``run`` (from :meth:`FloatingTurbine.prepare`) of ``sim`` from the
+    commands (pitch [rad], generator torque [N m]) it starts with."""
+
+    def __init__(self, sim: FloatingTurbine, run, pitch: float, torque: float):
+        self.sim, self.run = sim, run
+        self.pitch, self.torque = float(pitch), float(torque)
+        self.steps_done = 0
+        self._override: tuple[float | None, float | None] | None = None
+        self._y_pred = np.empty(N_TURBINE_STATE)
+        self._motion = getattr(sim.controller, "set_platform_motion", None)
+        self.moordyn = None
+        model = sim.platform
+        if model.mooring_model == "moordyn":
+            from fowtsim.mooring.moordyn_bridge import MoorDynMooring
+
+            self.moordyn = MoorDynMooring(model.platform.mooring, dt_mooring=sim.moordyn_dt)
+            st = run.state
+            external = run.forcing.external.copy()
+            external[0] += self.moordyn.initialise(st.y[:6], st.y[6:12])
+            self.run = run = run._replace(forcing=run.forcing._replace(external=external))
+            run.records.tension[0] = self.moordyn.fairlead_tensions()
+        sim._initial(run, self.pitch, self.torque)
+
+    @property
+    def time(self) -> float:
+        return self.steps_done * self.sim.platform.dt
+
+    @property
+    def finished(self) -> bool:
+        return self.steps_done >= self.sim.platform.n_steps
+
+    def command(self, pitch: float | None = None, torque: float | None = None) -> None:
+        """Commands [rad, N m] for the next step instead of the controller's (None: the
+        controller's)."""
+        self._override = (pitch, torque)
+
+    def step(self) -> None:
+        """One step; raises :class:`fowtsim.sim.platform.SimulationUnstable` if the run
+        fails, and ``RuntimeError`` past the end."""
+        sim, run = self.sim, self.run
+        model = sim.platform
+        n, dt = self.steps_done, model.dt
+        if n >= model.n_steps:
+            raise RuntimeError(f"the run ends at t = {model.n_steps * dt:g} s")
+        if self._override is not None:
+            pitch, torque = self._override
+            self.pitch = self.pitch if pitch is None else float(pitch)
+            self.torque = self.torque if torque is None else float(torque)
+            self._override = None
+        st, rec = run.state, run.records
+        if self.moordyn is not None:
+            abm_predict(st.y, st.f_hist, int(st.counters[0]), dt, AB, self._y_pred)
+            run.forcing.external[n + 1] += self.moordyn.step(self._y_pred[:6], self._y_pred[6:12], n * dt, dt)
+        status, hh, ra, xdot = floating_step(n, dt, st, self.pitch, self.torque, run.forcing, run.platform,
+                                             run.rotor, run.drive, run.work, rec)
+        if self.moordyn is not None:
+            rec.tension[n + 1] = self.moordyn.fairlead_tensions()
+        self.steps_done = n + 1
+        if status:
+            sim._fail(status, n + 1, st.y)
+        signal = hh if sim.wind_signal == "hub" else ra
+        if self._motion is not None:
+            acc = st.f_hist[0]
+            self._motion(acc[6] + sim.apex_body[2] * acc[10], acc[10])
+        new = sim.controller.step((n + 1) * dt, st.y[OMEGA], signal, xdot, self.pitch, self.torque)
+        self.pitch, self.torque = float(new[0]), float(new[1])
+        # WindOp: the controller's operating-point wind where it has one (the paper's), else NaN
+        rec.rotor[n + 1, C_WIND_OP] = getattr(sim.controller, "operating_point_wind", np.nan)
+
+    def dataset(self, meta: dict) -> xr.Dataset:
+        """The channels of the steps done so far."""
+        return self.sim._dataset(self.run.records, self.steps_done, meta)
+
+    def close(self) -> None:
+        if self.moordyn is not None:
+            self.moordyn.close()
+            self.moordyn = None
