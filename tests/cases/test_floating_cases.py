@@ -54,6 +54,18 @@ def test_floating_cases_run_and_summarise(tmp_path):
     ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12}, "waves": {"kind": "regular", "height": -1,
                                                                                    "period": 10}}, "waves.height"),
     ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12}, "tower": 3}, "tower: unknown key"),
+    # control.parameters are typed when the case is read (not when a sweep's cases run)
+    ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12},
+      "control": {"strategy": "modified", "parameters": {"pitch_omgea": 0.04}}},
+     r"control: parameters.pitch_omgea: unknown parameter of strategy 'modified' \(known: constant_k_beta"),
+    ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12},
+      "control": {"strategy": "modified", "parameters": {"pitch_omega": "0.04 rad/s"}}},
+     r"parameters.pitch_omega: expected a number in rad/s \(without a unit\), got '0.04 rad/s'"),
+    ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12},
+      "control": {"strategy": "detuned", "parameters": {"relative_wind": "yes"}}}, "expected true or false"),
+    ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12},
+      "control": {"strategy": "modified", "parameters": {"hub_velocity_filter": 0.0}}},
+     "hub_velocity_filter must be positive, got 0.0"),
 ])
 def test_bad_floating_cases_name_the_key(data, message):
     with pytest.raises(InputFileError, match=message):

@@ -20,6 +20,7 @@ has no platform or waves.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Literal
 
@@ -192,10 +193,54 @@ class Control(_Strict):
     strategy: Literal["baseline", "const_kbeta", "modified", "conventional", "detuned", "rosco", "python"] = Field(
         "baseline", description="named strategy (paper Table 3 and Section 4.2.4), ROSCO, or a user class")
     wind_signal: Literal["hub", "rotor_average"] = Field("rotor_average", description="HHwind or RAwind")
-    parameters: dict[str, float | bool | str] = Field(default_factory=dict,
-                                                      description="overrides of the strategy's parameters")
+    parameters: dict[str, float | bool | str] = Field(
+        default_factory=dict,
+        description="overrides of the paper-family strategy's parameters, checked when the case is read: "
+                    "pitch_omega, torque_omega, wind_filter, hub_velocity_filter [rad/s], pitch_zeta, "
+                    "torque_zeta [-], constant_k_beta [deg/(m/s)], max_pitch_rate [deg/s], relative_wind, "
+                    "k_tau [true/false], k_beta [none/constant/scheduled], feedback_form "
+                    "[linearised/schedule]; for strategy python, the arguments of the user's class")
     discon: str | None = Field(None, description="DISCON.IN for strategy rosco (default: the UMaineSemi one)")
     python: str | None = Field(None, description="'module:Class' of a user controller for strategy python")
+
+    @model_validator(mode="after")
+    def _typed_parameters(self) -> Control:
+        if self.strategy not in ("rosco", "python"):
+            _check_strategy_parameters(self.strategy, self.parameters)
+        return self
+
+
+# units of the numeric strategy parameters as a case file gives them
+_PARAMETER_UNITS = {"pitch_omega": "rad/s", "pitch_zeta": "-", "torque_omega": "rad/s", "torque_zeta": "-",
+                    "constant_k_beta": "deg/(m/s)", "wind_filter": "rad/s", "hub_velocity_filter": "rad/s",
+                    "max_pitch_rate": "deg/s"}
+
+
+def _check_strategy_parameters(name: str, parameters: dict) -> None:
+    """Reject, when the case is read, a strategy parameter that does not exist or has the
+    wrong type, naming the key (the strategy itself checks the values when it is built)."""
+    from dataclasses import fields
+
+    from fowtsim.control.strategies import StrategyParameters, strategy
+
+    kinds = {f.name: str(f.type) for f in fields(StrategyParameters) if f.name != "name"}
+    for key, value in parameters.items():
+        where = f"parameters.{key}"
+        if key not in kinds:
+            raise ValueError(f"{where}: unknown parameter of strategy {name!r} (known: {', '.join(sorted(kinds))})")
+        kind = kinds[key]
+        if kind == "bool" and not isinstance(value, bool):
+            raise ValueError(f"{where}: expected true or false, got {value!r}")
+        if kind.startswith("float") and (isinstance(value, bool) or not isinstance(value, (int, float))):
+            raise ValueError(f"{where}: expected a number in {_PARAMETER_UNITS[key]} (without a unit), got {value!r}")
+        if kind == "str" and not isinstance(value, str):
+            raise ValueError(f"{where}: expected a name, got {value!r}")
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ValueError(f"{where}: expected a finite number, got {value!r}")
+    try:
+        strategy(name, **{k: v for k, v in parameters.items() if k not in ("max_pitch_rate", "constant_k_beta")})
+    except ValueError as exc:  # ControlError: a value the strategy cannot take
+        raise ValueError(f"parameters: {exc}") from None
 
 
 class FixedTurbineCase(_Strict):
