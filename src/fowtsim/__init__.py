@@ -8,6 +8,7 @@ compilation, no file reading)::
     run = fowtsim.simulate(case, "results/table5")       # run.dataset, run.statistics
     spec, cases = fowtsim.load_sweep("examples/sweeps/regular_waves_fig19.yaml")
     fowtsim.run_sweep(cases, "results/fig19", workers=2)  # Dask, resumable
+    ds = fowtsim.open_sweep("results/fig19")              # one Dataset over the varied keys
     sim = fowtsim.Simulation("examples/floating/table5_regular_12mps_modified.yaml")
     sim.run_until(100.0); sim.command(pitch=0.1); sim.step()   # step API for control research
 """
@@ -25,6 +26,7 @@ _LAZY = {
     "load_sweep": "fowtsim.cases.sweep",
     "run_sweep": "fowtsim.cases.sweep",
     "Simulation": "fowtsim.cases.simulation",
+    "open_sweep": "fowtsim.io.results",
 }
 __all__ = [*_LAZY, "__version__"]
 

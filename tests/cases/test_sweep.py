@@ -6,9 +6,12 @@ from __future__ import annotations
 
 import csv
 
+import numpy as np
 import pytest
+import xarray as xr
 from click.testing import CliRunner
 
+from fowtsim import open_sweep
 from fowtsim.cases.sweep import load_sweep, run_sweep
 from fowtsim.cli import main
 from fowtsim.io.errors import InputFileError
@@ -69,6 +72,17 @@ def test_dask_sweep_writes_each_case_resumes_and_records_failures(tmp_path):
     assert rows["tiny_none_fx5e+07_duration4000_modified"]["status"].startswith("failed")
     assert float(rows["tiny_mean9_modified"]["RotSpeed_mean"]) < float(rows[
         "tiny_mean14_regular_height2_period9_modified"]["RotSpeed_mean"])
+    # the folder as one Dataset over its varied keys, with provenance in every run's file
+    ds = open_sweep(out)
+    assert list(ds.case.values) == [c.name for c in cases] and ds.sizes["time"] == 101
+    ok, bad = ds.sel(case="tiny_mean9_modified"), ds.sel(case="tiny_none_fx5e+07_duration4000_modified")
+    assert float(ok["wind.mean"]) == 9.0 and np.isnan(float(bad["wind.mean"]))
+    assert str(bad.status.values).startswith("failed") and np.isnan(float(bad.RotSpeed_mean))
+    assert float(ok.RotSpeed_mean) == pytest.approx(float(rows["tiny_mean9_modified"]["RotSpeed_mean"]))
+    assert ds.PtfmPitch.dims == ("case", "time") and np.isnan(bad.PtfmPitch.values).all()
+    with xr.open_dataset(out / "tiny_mean9_modified.nc") as run:
+        assert run.attrs["fowtsim_version"] and run.attrs["numba_version"] and "created_utc" in run.attrs
+        assert np.array_equal(run.PtfmPitch.values, ok.PtfmPitch.values)
     stamp = (out / "tiny_mean9_modified.nc").stat().st_mtime_ns
     again = run_sweep(cases, out, serial=True)
     assert again.ran == [] and len(again.skipped) == 3

@@ -16,8 +16,9 @@ import xarray as xr
 from fowtsim.cases.schema import PlatformCase
 from fowtsim.errors import ModelError
 from fowtsim.io.errors import InputFileError
+from fowtsim.io.results import write_results
 from fowtsim.io.platforms import DEFAULT_PLATFORM, load_platform, paper_table1_mass
-from fowtsim.io.tables import atomic_path, write_csv
+from fowtsim.io.tables import write_csv
 from fowtsim.model.platform import DOF_NAMES, Platform
 from fowtsim.post.statistics import channel_statistics
 from fowtsim.sim.drivers import free_decay, simulate_platform, static_equilibrium
@@ -32,17 +33,11 @@ DECAY_DEFAULTS = {"surge": (10.0, 1500.0), "sway": (10.0, 1500.0), "heave": (3.0
                   "roll": (4.0, 400.0), "pitch": (4.0, 400.0), "yaw": (4.0, 900.0)}
 
 
-def write_netcdf(ds: xr.Dataset, path: Path) -> Path:
-    with atomic_path(path) as tmp:
-        ds.to_netcdf(tmp, engine="netcdf4")
-    return path
-
-
 def write_run_files(ds: xr.Dataset, stats: dict, out: Path, name: str, plot=None) -> list[Path]:
     """``<name>.nc``, ``<name>_statistics.csv`` and, when ``plot(path)`` is given,
     ``<name>.png`` in ``out``, each written atomically."""
     out.mkdir(parents=True, exist_ok=True)
-    files = [write_netcdf(ds, out / f"{name}.nc"), write_csv(stats, out / f"{name}_statistics.csv")]
+    files = [write_results(ds, out / f"{name}.nc"), write_csv(stats, out / f"{name}_statistics.csv")]
     if plot is not None:
         files.append(plot(out / f"{name}.png"))
     return files
@@ -61,7 +56,7 @@ def save_partial(exc: SimulationUnstable, out: Path | None, name: str) -> None:
     """The time series of an unstable run up to the failure, as ``<name>_failed.nc``."""
     if out is not None and exc.partial is not None:
         Path(out).mkdir(parents=True, exist_ok=True)
-        write_netcdf(exc.partial, Path(out) / f"{name}_failed.nc")
+        write_results(exc.partial, Path(out) / f"{name}_failed.nc")
 
 
 def build_platform(case: PlatformCase, source: Path | None = None) -> tuple[Platform, object]:

@@ -14,7 +14,8 @@ from fowtsim.aero.operating_points import OperatingSchedule, operating_point_col
 from fowtsim.aero.rotor import RotorDisk
 from fowtsim.aero.steady import SteadyRotor, performance_surfaces
 from fowtsim.io.rosco_tables import read_rotor_performance
-from fowtsim.io.tables import atomic_path, write_csv
+from fowtsim.io.results import write_results
+from fowtsim.io.tables import write_csv
 from fowtsim.model.turbine import Turbine
 
 log = logging.getLogger(__name__)
@@ -73,8 +74,7 @@ def steady_study(turbine: Turbine, out_dir: str | Path | None = None, n_radial: 
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
         files.append(write_csv(columns, out / "operating_points.csv"))
-        with atomic_path(out / "performance_surfaces.nc") as tmp:
-            surfaces.to_netcdf(tmp)
+        write_results(surfaces, out / "performance_surfaces.nc")
         files.append(out / "performance_surfaces.nc")
         if plots:
             from fowtsim.plots.steady import (plot_coefficients, plot_operating_points,

@@ -11,7 +11,8 @@ from typing import Callable
 import numpy as np
 import xarray as xr
 
-from fowtsim.io.tables import atomic_path, write_csv
+from fowtsim.io.results import write_results
+from fowtsim.io.tables import write_csv
 from fowtsim.io.turbsim import TurbSimGrid, write_bts
 from fowtsim.post.spectra import coherence, power_spectrum
 from fowtsim.wind.field import WindField, rotor_average_series
@@ -61,8 +62,7 @@ def wind_study(spec: TurbulenceSpec, out_dir: str | Path | None = None, *, rotor
                            description=f"fowtsim IEC Kaimal V={spec.mean_speed} sigma={spec.sigma_u:.3f} "
                                        f"seed={spec.seed}")
         files.append(write_bts(grid, out / "wind.bts"))
-        with atomic_path(out / "wind.nc") as tmp:
-            field_dataset(field, spec).to_netcdf(tmp, engine="netcdf4")
+        write_results(field_dataset(field, spec), out / "wind.nc")
         files.append(out / "wind.nc")
     if plots:
         files += _figures(field, spec, hh, ra, out)
