@@ -11,6 +11,7 @@ import click
 import numpy as np
 
 from fowtsim.errors import FowtsimError
+from fowtsim.model.choices import DOF_NAMES, DRAG_MODELS, MASS_PRESETS, MOORING_MODELS, TURBULENCE_CLASSES
 from fowtsim.io.turbines import DEFAULT_TURBINE, MissingDependencyError
 
 # an error fowtsim raises on purpose is the user's to read; anything else is a bug and shows its traceback
@@ -130,15 +131,15 @@ def steady(turbine_name: str, out_dir: Path, info: bool, n_radial: int, n_azimut
 
 @main.command()
 @click.option("--dof", "dofs", multiple=True,
-              type=click.Choice(["surge", "sway", "heave", "roll", "pitch", "yaw"]),
+              type=click.Choice(list(DOF_NAMES)),
               help="DOF to test (repeatable; default surge, heave, pitch, yaw).")
 @click.option("--platform", "platform_name", default="VolturnUS-S", show_default=True,
               help="Built-in platform name or an OpenFAST .fst file.")
-@click.option("--mass", "mass_preset", type=click.Choice(["deck", "paper-table1"]), default="deck",
+@click.option("--mass", "mass_preset", type=click.Choice(list(MASS_PRESETS)), default="deck",
               show_default=True, help="System mass: from the deck's ElastoDyn, or the paper's Table 1.")
-@click.option("--drag", "drag_model", type=click.Choice(["members", "quadratic", "none"]),
+@click.option("--drag", "drag_model", type=click.Choice(list(DRAG_MODELS)),
               default="members", show_default=True, help="Viscous drag model.")
-@click.option("--mooring", "mooring_model", type=click.Choice(["quasi-static", "moordyn", "none"]),
+@click.option("--mooring", "mooring_model", type=click.Choice(list(MOORING_MODELS)),
               default="quasi-static", show_default=True, help="Mooring model.")
 @click.option("--dt", default=0.05, show_default=True, type=click.FloatRange(min=1e-4, max=1.0),
               help="Time step [s].")
@@ -264,7 +265,7 @@ def _numbers(text: str, option: str) -> list[float]:
 @click.option("--offset", default=2.0, show_default=True, type=float, help="Initial pitch offset [deg].")
 @click.option("--duration", default=400.0, show_default=True, type=float, help="Decay duration [s].")
 @click.option("--dt", default=0.1, show_default=True, type=float, help="Time step [s].")
-@click.option("--mass", "mass_preset", type=click.Choice(["deck", "paper-table1"]), default="paper-table1",
+@click.option("--mass", "mass_preset", type=click.Choice(list(MASS_PRESETS)), default="paper-table1",
               show_default=True, help="System mass preset.")
 @click.option("--rotor", nargs=2, type=click.IntRange(1, 500), default=(50, 36), show_default=True,
               help="N_r N_theta of the disk.")
@@ -319,7 +320,7 @@ def _print_statistics(name: str, result) -> None:
 @click.option("--mean", "mean_speed", required=True, type=float, help="Mean hub-height wind speed [m/s].")
 @click.option("--ti", "turbulence_intensity", type=float, default=None,
               help="Turbulence intensity sigma_u / V [-] (overrides --class).")
-@click.option("--class", "turbulence_class", type=click.Choice(["A+", "A", "B", "C"]), default="B",
+@click.option("--class", "turbulence_class", type=click.Choice(list(TURBULENCE_CLASSES)), default="B",
               show_default=True, help="IEC normal turbulence model class.")
 @click.option("--duration", default=600.0, show_default=True, type=float, help="Field duration [s].")
 @click.option("--dt", default=0.05, show_default=True, type=float, help="Time step [s].")

@@ -29,6 +29,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from fowtsim.cases.units import Angle, Force, Length, Moment, Speed, Time
 from fowtsim.io.errors import InputFileError
+from fowtsim.model.choices import (CONTROL_STRATEGIES, DRAG_MODELS, HYDRO_DATABASES, MASS_PRESETS, MOORING_MODELS,
+                                   TURBULENCE_CLASSES, WAVE_KINDS, WIND_KINDS, WIND_SIGNALS)
 
 
 class _Strict(BaseModel):
@@ -38,7 +40,7 @@ class _Strict(BaseModel):
 class Waves(_Strict):
     """Still water, a regular Airy wave (height, period) or a JONSWAP sea (hs, tp)."""
 
-    kind: Literal["still", "regular", "jonswap"] = Field("still", description="sea state")
+    kind: Literal[WAVE_KINDS] = Field("still", description="sea state")
     height: Length | None = Field(None, description="regular wave height, crest to trough [m]")
     period: Time | None = Field(None, description="regular wave period [s]")
     hs: Length | None = Field(None, description="significant wave height [m]")
@@ -76,9 +78,9 @@ class Waves(_Strict):
 
 
 class Hydro(_Strict):
-    drag: Literal["members", "quadratic", "none"] = Field(
+    drag: Literal[DRAG_MODELS] = Field(
         "members", description="Morison drag on the members (paper), HydroDyn's AddBQuad, or none")
-    database: Literal["wamit", "capytaine"] = Field(
+    database: Literal[HYDRO_DATABASES] = Field(
         "wamit", description="WAMIT files of the deck, or Capytaine on a mesh of the members (cached)")
     panel_size: Length = Field(2.5, gt=0, description="Capytaine panel size [m]")
     omega_step: float = Field(0.1, gt=0, description="Capytaine frequency step [rad/s]")
@@ -88,7 +90,7 @@ class Hydro(_Strict):
 
 
 class Mooring(_Strict):
-    model: Literal["quasi-static", "moordyn", "none"] = Field(
+    model: Literal[MOORING_MODELS] = Field(
         "quasi-static", description="catenaries, MoorDyn's lumped-mass lines, or no mooring")
     moordyn_dt: Time = Field(0.001, gt=0, description="MoorDyn internal step [s]")
 
@@ -126,7 +128,7 @@ class PlatformCase(_Strict):
     name: str = Field("case", description="case name, used for the output file names")
     platform: str = Field("VolturnUS-S", description="built-in platform or an OpenFAST .fst")
     members_from: str | None = Field(None, description="windIO file with the Morison members (for a .fst)")
-    mass: Literal["deck", "paper-table1"] = Field(
+    mass: Literal[MASS_PRESETS] = Field(
         "deck", description="system mass: the deck's ElastoDyn, or the paper's Table 1")
     water_depth: Length | None = Field(None, description="overrides the platform's water depth [m]")
     duration: Time = Field(600.0, gt=0, description="simulated time [s]")
@@ -164,10 +166,10 @@ class Rotor(_Strict):
 class Wind(_Strict):
     """Steady (uniform or sheared), IEC turbulent, or a TurbSim .bts file."""
 
-    kind: Literal["steady", "turbulent", "bts"] = Field("steady", description="wind field")
+    kind: Literal[WIND_KINDS] = Field("steady", description="wind field")
     mean: Speed | None = Field(None, description="mean hub-height wind speed [m/s]")
     ti: float | None = Field(None, ge=0.0, le=1.0, description="turbulence intensity [-] (overrides class)")
-    turbulence_class: Literal["A+", "A", "B", "C"] = Field("B", alias="class",
+    turbulence_class: Literal[tuple(TURBULENCE_CLASSES)] = Field("B", alias="class",
                                                             description="IEC NTM turbulence class")
     shear: float = Field(0.14, ge=-1.0, le=1.0, description="power-law shear exponent")
     seed: int = Field(1, description="random seed of the turbulence")
@@ -190,9 +192,9 @@ class Wind(_Strict):
 
 
 class Control(_Strict):
-    strategy: Literal["baseline", "const_kbeta", "modified", "conventional", "detuned", "rosco", "python"] = Field(
+    strategy: Literal[CONTROL_STRATEGIES] = Field(
         "baseline", description="named strategy (paper Table 3 and Section 4.2.4), ROSCO, or a user class")
-    wind_signal: Literal["hub", "rotor_average"] = Field("rotor_average", description="HHwind or RAwind")
+    wind_signal: Literal[WIND_SIGNALS] = Field("rotor_average", description="HHwind or RAwind")
     parameters: dict[str, float | bool | str] = Field(
         default_factory=dict,
         description="overrides of the paper-family strategy's parameters, checked when the case is read: "

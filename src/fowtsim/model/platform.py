@@ -13,9 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
+from fowtsim.model.choices import DOF_NAMES
 from fowtsim.model.rotor import ModelError
 
-DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+__all__ = ["DOF_NAMES"]  # re-exported: the DOF order of every state
 
 
 def skew(r: np.ndarray) -> np.ndarray:

@@ -28,9 +28,8 @@ from fowtsim.model.platform import Platform
 from fowtsim.mooring.quasistatic import QuasiStaticLines, mooring_force
 from fowtsim.sim.integrators import AB, AM, HISTORY, abm_correct, abm_predict, push_history
 from fowtsim.waves.realisation import WaveRealisation
+from fowtsim.model.choices import DRAG_MODELS, MOORING_MODELS
 
-DRAG_MODELS = ("members", "quadratic", "none")
-MOORING_MODELS = ("quasi-static", "moordyn", "none")
 RUNAWAY = np.array([2000.0, 2000.0, 200.0, 1.2, 1.2, 3.2])  # |xi| beyond these: unstable
 
 

@@ -25,8 +25,8 @@ from fowtsim.aero.rotor import BemtMemory, BemtState, DiskArrays, RotorDisk, dis
 from fowtsim.sim.state import (C_AERO_TORQUE, C_HH, C_OMEGA, C_PITCH, C_POWER, C_RA, C_REL, C_THRUST, C_TORQUE,
                                C_XDOT)
 from fowtsim.wind.field import SampleWork, WindField, WindGrid, sample_field, sample_work
+from fowtsim.model.choices import WIND_SIGNALS
 
-WIND_SIGNALS = ("hub", "rotor_average")
 
 class RotorGeometry(NamedTuple):
     """The rotor in the platform frame with the platform at rest (constant over a run)."""

@@ -28,10 +28,10 @@ import numpy as np
 from scipy.linalg import cholesky
 
 from fowtsim.wind.field import WindField, WindFieldError
+from fowtsim.model.choices import TURBULENCE_CLASSES
 
 log = logging.getLogger(__name__)
 
-TURBULENCE_CLASSES = {"A+": 0.18, "A": 0.16, "B": 0.14, "C": 0.12}
 
 
 def iec_length_scale(hub_height: float) -> float:
