@@ -42,10 +42,10 @@ from fowtsim.errors import ModelError, SimulationError
 from fowtsim.model.platform import DOF_NAMES
 from fowtsim.model.turbine import Turbine
 from fowtsim.sim.drivers import platform_dataset, static_equilibrium
-from fowtsim.sim.integrators import AB, AM, HISTORY, abm_correct, abm_predict, push_history
-from fowtsim.sim.platform import (RUNAWAY, LoadWork, PlatformModel, PlatformState, SimulationUnstable, _derivative,
-                                  platform_initial_loads, platform_loads, platform_state, step_loads,
-                                  wave_ramp_factor)
+from fowtsim.sim.integrators import AB, abm_predict, push_history
+from fowtsim.sim.platform import (PlatformModel, PlatformState, SimulationUnstable, StepWork, _derivative,
+                                  correct_step, platform_initial_loads, platform_state, platform_status, step_loads,
+                                  step_work, wave_ramp_factor)
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.rotor import (Drivetrain, body_sector_points, check_wind_signal, record_rotor, rotor_aero_step,
                                rotor_arrays, rotor_platform_loads, rotor_pose)
@@ -66,24 +66,6 @@ class Forcing(NamedTuple):
 
     external: np.ndarray     # (n_steps + 1, 6) external load on the reference point [N, N m]
     thrust_ramp: np.ndarray  # (n_steps + 1,) factor on the rotor's loads on the platform [-]
-
-
-class StepWork(NamedTuple):
-    """Work arrays of :func:`floating_step` (:func:`step_work`)."""
-
-    y_pred: np.ndarray       # (N_STATE,) predicted state
-    y_new: np.ndarray        # (N_STATE,) corrected state
-    f_pred: np.ndarray       # (N_STATE,) derivative at the prediction
-    f_new: np.ndarray        # (N_STATE,) derivative at the correction
-    held: np.ndarray         # (6,) loads held over the step (memory, excitation, external, rotor)
-    force: np.ndarray        # (6,) total load on the platform
-    rotor_force: np.ndarray  # (6,) the rotor's load on the platform
-    loads: LoadWork
-
-
-def step_work(n_lines: int) -> StepWork:
-    return StepWork(np.empty(N_STATE), np.empty(N_STATE), np.empty(N_STATE), np.empty(N_STATE), np.zeros(6),
-                    np.zeros(6), np.zeros(6), LoadWork(np.empty((3, 3)), np.empty(6), np.zeros(n_lines)))
 
 
 class Records(NamedTuple):
@@ -114,45 +96,25 @@ def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, 
     (:class:`fowtsim.sim.platform.PlatformState`). Returns (status, HHwind, RAwind, hub
     fore-aft velocity), status 0 ok, 1 platform runaway, 2 mooring failure, 3 rotor
     runaway."""
-    y, f_hist, vel_hist, hv, counters = state
-    n_hist, head = counters[0], counters[1]
+    y, f_hist, counters = state.y, state.f_hist, state.counters
     inertia, gear, efficiency = drive
-    y_pred, y_new, f_pred, f_new, held, force, rotor_force, loads = work
-    tension = loads.tension
+    tension = work.loads.tension
+    rotor_force = work.rotor_force
     hub = rotor.work.hub
     t_next = (n + 1) * dt
-    abm_predict(y, f_hist, n_hist, dt, AB, y_pred)
-    hh, ra, xdot = floating_rotor(t_next, y_pred, pitch, torque, forcing.thrust_ramp[n + 1], True, rotor, gear,
+    abm_predict(y, f_hist, counters[0], dt, AB, work.y_pred)
+    hh, ra, xdot = floating_rotor(t_next, work.y_pred, pitch, torque, forcing.thrust_ramp[n + 1], True, rotor, gear,
                                   rotor_force)
     external = forcing.external[n + 1]
     for i in range(6):
         rotor_force[i] += external[i]
-    step_loads(t_next, n + 1, y_pred, platform, vel_hist, head, rotor_force, held)
-    omega_dot = (hub[3] - gear * torque) / inertia
-    ok = platform_loads(n + 1, y_pred, platform, held, hv, loads, force)
-    _derivative(y_pred, force, platform.inv_mass, f_pred)
-    f_pred[OMEGA] = omega_dot
-    abm_correct(y, f_pred, f_hist, n_hist, dt, AM, y_new)
-    ok = ok and platform_loads(n + 1, y_new, platform, held, hv, loads, force)
-    _derivative(y_new, force, platform.inv_mass, f_new)
-    f_new[OMEGA] = omega_dot
-    push_history(f_hist, f_new)
-    counters[0] = min(n_hist + 1, HISTORY)
-    for i in range(N_STATE):
-        y[i] = y_new[i]
-    n_lags = vel_hist.shape[0]
-    for i in range(6):
-        vel_hist[head, i] = y[6 + i]
-    counters[1] = (head + 1) % n_lags
+    step_loads(t_next, n + 1, work.y_pred, platform, state.vel_hist, counters[1], rotor_force, work.held)
+    work.rates[0] = (hub[3] - gear * torque) / inertia  # Eq. (9), the commands held over the step
+    ok = correct_step(n, dt, state, platform, work)
     _record(n + 1, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec)
     for i in range(tension.size):
         rec.tension[n + 1, i] = tension[i]
-    status = 0
-    for i in range(6):
-        if not (abs(y[i]) < RUNAWAY[i]) or not np.isfinite(y[6 + i]):
-            status = 1
-    if status == 0 and not ok:
-        status = 2
+    status = platform_status(y, ok)
     if status == 0 and (not np.isfinite(hub[3]) or not (0.0 < y[OMEGA] < MAX_ROTOR_SPEED)):
         status = 3
     return status, hh, ra, xdot
@@ -341,7 +303,7 @@ class FloatingTurbine:
         rec = Records(np.full((n + 1, N_STATE), np.nan), np.full((n + 1, N_ROTOR_RECORD), np.nan),
                       np.full((n + 1, n_lines), np.nan))
         run = _Run(platform_state(y, model), Forcing(external, self.ramp), model.packed(), self.rotor.arrays(),
-                   self.rotor.drivetrain(), step_work(model.lines.n_lines), rec)
+                   self.rotor.drivetrain(), step_work(N_STATE, model.lines.n_lines), rec)
         self.controller.reset(0.0, rotor_speed, pitch, torque)
         meta = dict(meta or {})
         name = getattr(getattr(self.controller, "params", None), "name", type(self.controller).__name__)

@@ -272,6 +272,63 @@ def _derivative(y, force, inv_mass, f):
         f[6 + i] = acc
 
 
+class StepWork(NamedTuple):
+    """Work arrays of one time step of any loop (:func:`step_work`)."""
+
+    y_pred: np.ndarray       # (n_state,) predicted state
+    y_new: np.ndarray        # (n_state,) corrected state
+    f_pred: np.ndarray       # (n_state,) derivative at the prediction
+    f_new: np.ndarray        # (n_state,) derivative at the correction
+    held: np.ndarray         # (6,) loads held over the step (memory, excitation, external, rotor)
+    force: np.ndarray        # (6,) total load on the platform
+    rotor_force: np.ndarray  # (6,) the rotor's load on the platform (turbine loops)
+    rates: np.ndarray        # (n_state - 12,) derivatives of the states past the platform's, held over the step
+    loads: LoadWork
+
+
+def step_work(n_state: int, n_lines: int) -> StepWork:
+    return StepWork(np.empty(n_state), np.empty(n_state), np.empty(n_state), np.empty(n_state), np.zeros(6),
+                    np.zeros(6), np.zeros(6), np.zeros(n_state - 12), load_work(n_lines))
+
+
+@njit(inline="always")
+def correct_step(n, dt, state, platform, work):
+    """The rest of the ABM4 step n -> n + 1 of every loop, once ``work.y_pred`` holds the
+    prediction and ``work.held`` the loads held over the step: loads at the prediction,
+    corrector, loads at the correction, then the derivative history, the state and the
+    radiation ring buffer advance. The states past the platform's 12 (the rotor speed)
+    take the derivatives ``work.rates``. Returns whether the mooring converged."""
+    y, f_hist, vel_hist, hv, counters = state
+    n_hist, head = counters[0], counters[1]
+    y_pred, y_new, f_pred, f_new, held, force, _, rates, loads = work
+    ok = platform_loads(n + 1, y_pred, platform, held, hv, loads, force)
+    _derivative(y_pred, force, platform.inv_mass, f_pred)
+    for i in range(rates.size):
+        f_pred[12 + i] = rates[i]
+    abm_correct(y, f_pred, f_hist, n_hist, dt, AM, y_new)
+    ok = ok and platform_loads(n + 1, y_new, platform, held, hv, loads, force)
+    _derivative(y_new, force, platform.inv_mass, f_new)
+    for i in range(rates.size):
+        f_new[12 + i] = rates[i]
+    push_history(f_hist, f_new)
+    counters[0] = min(n_hist + 1, HISTORY)
+    for i in range(y.size):
+        y[i] = y_new[i]
+    for i in range(6):
+        vel_hist[head, i] = y[6 + i]
+    counters[1] = (head + 1) % vel_hist.shape[0]
+    return ok
+
+
+@njit(inline="always")
+def platform_status(y, mooring_ok):
+    """0 ok, 1 non-finite or runaway platform state, 2 a mooring line failed."""
+    for i in range(6):
+        if not (abs(y[i]) < RUNAWAY[i]) or not np.isfinite(y[6 + i]):
+            return 1
+    return 0 if mooring_ok else 2
+
+
 class PlatformRecords(NamedTuple):
     """What :func:`platform_loop` records at every step."""
 
@@ -281,56 +338,31 @@ class PlatformRecords(NamedTuple):
 
 
 @njit
-def platform_loop(first, last, dt, state, platform, external, records):
+def platform_loop(first, last, dt, state, platform, external, work, records):
     """Advance steps first -> last (exclusive end index of states) of the platform alone,
     recording y, fairlead tensions and the total load at each new step. Returns (steps
     done, status) with status 0 ok, 1 non-finite or runaway state, 2 mooring failure;
-    ``state`` (:class:`PlatformState`) is updated."""
-    y, f_hist, vel_hist, hv, counters = state
-    n_hist, head = counters[0], counters[1]
-    n_lags = vel_hist.shape[0]
-    work = LoadWork(np.empty((3, 3)), np.empty(6), np.zeros(platform.mooring[0].shape[0]))
-    tension = work.tension
-    mem = np.zeros(6)
-    force = np.zeros(6)
-    y_pred = np.empty(12)
-    y_new = np.empty(12)
-    f_pred = np.empty(12)
-    f_new = np.empty(12)
+    ``state`` (:class:`PlatformState`) is updated; ``work`` is a :class:`StepWork` for
+    12 states."""
+    y, f_hist, vel_hist = state.y, state.f_hist, state.vel_hist
+    counters = state.counters
+    tension, force = work.loads.tension, work.force
     status = 0
     done = last - first
     for n in range(first, last):
-        t_next = (n + 1) * dt
-        abm_predict(y, f_hist, n_hist, dt, AB, y_pred)
-        step_loads(t_next, n + 1, y_pred, platform, vel_hist, head, external[n + 1], mem)
-        ok = platform_loads(n + 1, y_pred, platform, mem, hv, work, force)
-        _derivative(y_pred, force, platform.inv_mass, f_pred)
-        abm_correct(y, f_pred, f_hist, n_hist, dt, AM, y_new)
-        ok = ok and platform_loads(n + 1, y_new, platform, mem, hv, work, force)
-        _derivative(y_new, force, platform.inv_mass, f_new)
-        push_history(f_hist, f_new)
-        n_hist = min(n_hist + 1, HISTORY)
-        for i in range(12):
-            y[i] = y_new[i]
-        for i in range(6):
-            vel_hist[head, i] = y[6 + i]
-        head = (head + 1) % n_lags
+        abm_predict(y, f_hist, counters[0], dt, AB, work.y_pred)
+        step_loads((n + 1) * dt, n + 1, work.y_pred, platform, vel_hist, counters[1], external[n + 1], work.held)
+        ok = correct_step(n, dt, state, platform, work)
         for i in range(12):
             records.y[n + 1, i] = y[i]
         for i in range(tension.size):
             records.tension[n + 1, i] = tension[i]
         for i in range(6):
             records.force[n + 1, i] = force[i]
-        for i in range(6):
-            if not (abs(y[i]) < RUNAWAY[i]) or not np.isfinite(y[6 + i]):
-                status = 1
-        if status == 0 and not ok:
-            status = 2
+        status = platform_status(y, ok)
         if status != 0:
             done = n + 1 - first
             break
-    counters[0] = n_hist
-    counters[1] = head
     return done, status
 
 
@@ -371,6 +403,7 @@ class PlatformIntegrator:
                                        np.full((n + 1, 6), np.nan))
         self.states, self.tensions, self.loads = self.records  # what the loop fills in
         self.state = platform_state(self.y, model)
+        self.work = step_work(12, model.lines.n_lines)
         force = np.zeros(6)
         ok, tension = platform_initial_loads(self.y, self.packed, self.external[0], self.state.hv, force)
         if not ok:
@@ -399,7 +432,7 @@ class PlatformIntegrator:
     def advance(self, n_steps: int | None = None) -> None:
         last = self.model.n_steps if n_steps is None else min(self.step_index + n_steps, self.model.n_steps)
         done, status = platform_loop(self.step_index, last, self.model.dt, self.state, self.packed, self.external,
-                                     self.records)
+                                     self.work, self.records)
         self.step_index += done
         if status:
             what = "non-finite or runaway platform state" if status == 1 else "a mooring line failed to converge"
