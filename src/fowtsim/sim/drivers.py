@@ -105,37 +105,35 @@ def simulate_platform(model: PlatformModel, q0: np.ndarray | None = None, v0: np
 
 
 def _run_with_moordyn(model, q0, v0, external_force, dt_mooring, progress, meta) -> PlatformIntegrator:
-    """The Python-stepped path: MoorDyn is advanced to each step's predicted state and
-    its loads enter through the external-load hook of the compiled step."""
-    from fowtsim.mooring.moordyn_bridge import MoorDynMooring
+    """The Python-stepped path with MoorDyn lines (:class:`MoorDynCoupling`)."""
+    from fowtsim.sim.moordyn_coupling import MoorDynCoupling
 
-    if model.platform.mooring is None:
-        raise ModelError(f"platform {model.platform.name} has no mooring lines for MoorDyn")
+    coupling = MoorDynCoupling(model.platform.mooring, dt_mooring, f"platform {model.platform.name}")
     n_steps = model.n_steps
-    base = np.zeros((n_steps + 1, 6)) if external_force is None else \
+    external = np.zeros((n_steps + 1, 6)) if external_force is None else \
         np.array(np.broadcast_to(external_force, (n_steps + 1, 6)), float)
     y0 = np.zeros(12)
     y0[:6] = q0
     if v0 is not None:
         y0[6:] = v0
     tensions = np.full((n_steps + 1, len(model.platform.mooring.lines)), np.nan)
-    with MoorDynMooring(model.platform.mooring, dt_mooring=dt_mooring) as md:
-        first = base.copy()
-        first[0] += md.initialise(y0[:6], y0[6:])  # the initial derivative sees the lines
-        it = PlatformIntegrator(model, y0[:6], y0[6:], first)
-        tensions[0] = md.fairlead_tensions()
+    try:
+        coupling.start(y0, external)
+        it = PlatformIntegrator(model, y0[:6], y0[6:], external)
+        tensions[0] = coupling.fairlead_tensions()
         try:
             for n in range(n_steps):
-                y_pred = it.predict()
-                f = md.step(y_pred[:6], y_pred[6:], n * model.dt, model.dt)
-                it.step(base[n + 1] + f)
-                tensions[n + 1] = md.fairlead_tensions()
+                coupling.before_step(n, model.dt, it.state, it.external)
+                it.advance(1)
+                tensions[n + 1] = coupling.fairlead_tensions()
                 if progress is not None and (n + 1) % 200 == 0:
                     progress(n + 1, n_steps)
         except SimulationUnstable as exc:
             it.tensions = tensions
             exc.partial = _dataset(model, it, it.step_index, meta)
             raise
+    finally:
+        coupling.close()
     it.tensions = tensions
     return it
 

@@ -14,8 +14,8 @@ import numpy as np
 import xarray as xr
 
 from fowtsim.sim.floating import FloatingTurbine, floating_step
-from fowtsim.sim.integrators import AB, abm_predict
-from fowtsim.sim.state import C_WIND_OP, N_TURBINE_STATE, OMEGA
+from fowtsim.sim.moordyn_coupling import MoorDynCoupling
+from fowtsim.sim.state import C_WIND_OP, OMEGA
 
 
 class FloatingStepper:
@@ -27,17 +27,13 @@ class FloatingStepper:
         self.pitch, self.torque = float(pitch), float(torque)
         self.steps_done = 0
         self._override: tuple[float | None, float | None] | None = None
-        self._y_pred = np.empty(N_TURBINE_STATE)
         self._motion = getattr(sim.controller, "set_platform_motion", None)
         self.moordyn = None
         model = sim.platform
         if model.mooring_model == "moordyn":
-            from fowtsim.mooring.moordyn_bridge import MoorDynMooring
-
-            self.moordyn = MoorDynMooring(model.platform.mooring, dt_mooring=sim.moordyn_dt)
-            st = run.state
+            self.moordyn = MoorDynCoupling(model.platform.mooring, sim.moordyn_dt, f"platform {model.platform.name}")
             external = run.forcing.external.copy()
-            external[0] += self.moordyn.initialise(st.y[:6], st.y[6:12])
+            self.moordyn.start(run.state.y, external)
             self.run = run = run._replace(forcing=run.forcing._replace(external=external))
             run.records.tension[0] = self.moordyn.fairlead_tensions()
         sim._initial(run, self.pitch, self.torque)
@@ -70,8 +66,7 @@ class FloatingStepper:
             self._override = None
         st, rec = run.state, run.records
         if self.moordyn is not None:
-            abm_predict(st.y, st.f_hist, int(st.counters[0]), dt, AB, self._y_pred)
-            run.forcing.external[n + 1] += self.moordyn.step(self._y_pred[:6], self._y_pred[6:12], n * dt, dt)
+            self.moordyn.before_step(n, dt, st, run.forcing.external)
         status, hh, ra, xdot = floating_step(n, dt, st, self.pitch, self.torque, run.forcing, run.platform,
                                              run.rotor, run.drive, run.work, rec)
         if self.moordyn is not None:
