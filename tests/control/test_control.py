@@ -12,6 +12,7 @@ import pytest
 from fowtsim.aero.operating_points import OperatingSchedule
 from fowtsim.aero.rotor import RotorDisk
 from fowtsim.aero.steady import SteadyRotor
+from fowtsim.control.interface import Measurements
 from fowtsim.control.schedule import CONSTANT_K_BETA, ControlError, ControlSchedule
 from fowtsim.control.strategies import PaperController, strategy
 from fowtsim.model.rotor import ModelError
@@ -183,14 +184,14 @@ def test_several_rosco_controllers_live_in_one_process(iea15):
     second = RoscoController(discon, 0.05)
     try:
         for c in (first, second):
-            c.reset(0.0, 0.79, 0.1, 1.9e7)
-            pitch, torque = c.step(0.05, 0.79, 12.0)
-            assert 0.0 <= pitch < 0.5 and 1.0e7 < torque < 2.5e7
+            c.reset(Measurements(0.0, 0.79, 0.79, 0.1, 1.9e7))
+            command = c.step(Measurements(0.05, 0.79, 0.79, 0.1, 1.9e7, wind_signal=12.0))
+            assert 0.0 <= command.collective_pitch < 0.5 and 1.0e7 < command.torque < 2.5e7
     finally:
         first.close()
         second.close()
     third = RoscoController(discon, 0.05)
-    third.reset(0.0, 0.79, 0.1, 1.9e7)
+    third.reset(Measurements(0.0, 0.79, 0.79, 0.1, 1.9e7))
     third.close()
 
 

@@ -10,7 +10,7 @@ What the rigid model passes for the measurements ROSCO reads:
   WE_Mode, uses it only as its initial guess and for WE_Mode 0);
 * nacelle fore-aft rotational acceleration (avrSWAP 83, for Fl_Mode 2) and tower-top
   fore-aft acceleration (avrSWAP 53): 0 on a fixed tower (a rigid tower has no bending);
-  a floating run sets them from the platform motion through :meth:`set_platform_motion`;
+  a floating run gives them from the platform motion (the measurements);
 * blade root moments (IPC), yaw error, azimuth: 0 (IPC and yaw control stay off).
 
 The DISCON.IN is copied to a private folder with ``LoggingLevel`` 0 (no .dbg files in
@@ -39,6 +39,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fowtsim._numerics import njit
+from fowtsim.control.interface import Command, Controller, Measurements
 from fowtsim.control.schedule import ControlError
 from fowtsim.errors import DependencyError, SimulationError
 
@@ -130,8 +131,8 @@ def _prepared_discon(source: Path, folder: Path, logging_level: int) -> Path:
     return path
 
 
-class RoscoController:
-    """ROSCO behind fowtsim's controller interface (``reset``/``step``).
+class RoscoController(Controller):
+    """ROSCO behind fowtsim's controller interface (:mod:`fowtsim.control.interface`).
 
     Parameters
     ----------
@@ -147,7 +148,7 @@ class RoscoController:
             raise ControlError(f"{source}: DISCON.IN not found")
         if not dt > 0:
             raise ControlError(f"control time step must be positive, got {dt}")
-        self.params = type("RoscoParams", (), {"name": "rosco"})()
+        self.name = "rosco"
         self.dt, self.gear, self.efficiency = float(dt), float(gearbox_ratio), float(generator_efficiency)
         self._folder = tempfile.TemporaryDirectory(prefix="fowtsim-rosco-")
         self.discon_in = _prepared_discon(source, Path(self._folder.name), logging_level)
@@ -181,11 +182,6 @@ class RoscoController:
         """The arrays the compiled loops call ROSCO with (shared with this object)."""
         return self._arrays
 
-    def set_platform_motion(self, fore_aft_acceleration: float, rotational_acceleration: float) -> None:
-        """Tower-top fore-aft [m/s^2] and nacelle rotational [rad/s^2] accelerations."""
-        self.values[V_FORE_AFT_ACC] = fore_aft_acceleration
-        self.values[V_ROT_ACC] = rotational_acceleration
-
     def failure_message(self) -> str:
         """ROSCO's message of its last call."""
         return bytes(self._arrays.message).split(b"\0", 1)[0].decode(errors="replace").strip()
@@ -194,20 +190,18 @@ class RoscoController:
         if rosco_step(status, float(time), float(rotor_speed), float(wind_speed), self._arrays) < 0:
             raise SimulationError(f"ROSCO failed at t = {time:.3f} s: {self.failure_message()}")
 
-    def reset(self, time: float, rotor_speed: float, pitch: float, torque: float) -> None:
+    def reset(self, m: Measurements) -> None:
         self.avr[:] = 0.0
-        self.values[V_PITCH], self.values[V_TORQUE] = pitch, torque
-        self._call(0, time, rotor_speed, 10.0)
+        self.values[V_PITCH], self.values[V_TORQUE] = m.pitch, m.torque
+        self._call(0, m.time, m.rotor_speed, 10.0)
 
-    def step(self, time: float, rotor_speed: float, wind_speed: float, hub_velocity: float = 0.0,
-             pitch: float | None = None, torque: float | None = None):
-        """One ROSCO call; the measured pitch and torque default to the last commands."""
-        if pitch is not None:
-            self.values[V_PITCH] = pitch
-        if torque is not None:
-            self.values[V_TORQUE] = torque
-        self._call(1, time, rotor_speed, wind_speed)
-        return self.pitch, self.torque
+    def step(self, m: Measurements) -> Command:
+        """One ROSCO call with the measurements (the module docstring says which it reads)."""
+        v = self.values
+        v[V_PITCH], v[V_TORQUE] = m.pitch, m.torque
+        v[V_FORE_AFT_ACC], v[V_ROT_ACC] = m.fore_aft_acceleration, m.rotational_acceleration
+        self._call(1, m.time, m.rotor_speed, m.wind_signal)
+        return Command.collective(self.pitch, self.torque)
 
     def close(self) -> None:
         if self._folder is not None:

@@ -1,11 +1,7 @@
-"""Named control strategies (paper Table 3 and Section 4.2.4) and the controller interface.
+"""Named control strategies (paper Table 3 and Section 4.2.4).
 
-A controller is any object with ``reset(time, rotor_speed, pitch, torque)`` and
-``step(time, rotor_speed, wind_speed, hub_velocity, pitch, torque) -> (pitch, torque)``:
-the measurements (time [s], rotor speed [rad/s], wind-speed signal [m/s], hub fore-aft
-velocity [m/s], the current pitch [rad] and generator torque [N m]) in, the commands
-out, SI units; the controller keeps its own state;
-:class:`PaperController` is the paper's family, whose compiled step the time loops call
+:class:`PaperController` is the paper's family behind the controller interface
+(:mod:`fowtsim.control.interface`); the compiled time loops call its compiled step
 directly through :meth:`PaperController.packed`.
 """
 
@@ -16,6 +12,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from fowtsim.control import controller as kernel
+from fowtsim.control.interface import Command, Controller, Measurements
 from fowtsim.control.schedule import CONSTANT_K_BETA, ControlError, ControlSchedule
 from fowtsim.model.turbine import Turbine
 
@@ -97,7 +94,7 @@ def strategy(name: str, **overrides) -> StrategyParameters:
         raise ControlError(f"strategy {name}: {exc}") from None
 
 
-class PaperController:
+class PaperController(Controller):
     """The paper's baseline controller with its platform-motion feedback options."""
 
     def __init__(self, turbine: Turbine, schedule: ControlSchedule, params: StrategyParameters, dt: float):
@@ -138,21 +135,23 @@ class PaperController:
         self.state = np.zeros(kernel.N_STATE)
         self.out = np.zeros(4)
 
-    def reset(self, time: float, rotor_speed: float, pitch: float, torque: float) -> None:
-        self.state[:] = 0.0
-        self.state[kernel.S_PITCH] = pitch
-        self.state[kernel.S_TORQUE] = torque
+    @property
+    def name(self) -> str:
+        return self.params.name
 
-    def step(self, time: float, rotor_speed: float, wind_speed: float, hub_velocity: float = 0.0,
-             pitch: float | None = None, torque: float | None = None):
-        """Commands for the next period. The measured pitch and torque, when given, are
-        the actuator states the rate limits start from (ideal actuators: the last commands)."""
-        if pitch is not None:
-            self.state[kernel.S_PITCH] = pitch
-        if torque is not None:
-            self.state[kernel.S_TORQUE] = torque
-        kernel.controller_step(rotor_speed, wind_speed, hub_velocity, self.packed(), self.out)
-        return float(self.out[0]), float(self.out[1])
+    def reset(self, m: Measurements) -> None:
+        self.state[:] = 0.0
+        self.state[kernel.S_PITCH] = m.pitch
+        self.state[kernel.S_TORQUE] = m.torque
+
+    def step(self, m: Measurements) -> Command:
+        """Commands for the next period from the wind signal, the rotor speed and the hub
+        velocity. The measured pitch and torque are the actuator states the rate limits
+        start from (ideal actuators: the last commands)."""
+        self.state[kernel.S_PITCH] = m.pitch
+        self.state[kernel.S_TORQUE] = m.torque
+        kernel.controller_step(m.rotor_speed, m.wind_signal, m.hub_velocity, self.packed(), self.out)
+        return Command.collective(self.out[0], self.out[1])
 
     @property
     def operating_point_wind(self) -> float:

@@ -13,6 +13,7 @@ import math
 from fowtsim._numerics import dispatch_on_first
 from fowtsim.control import controller as ck
 from fowtsim.control import rosco_bridge as rb
+from fowtsim.control.interface import Command, Controller, Measurements
 
 
 def compiled_controller(controller) -> bool:
@@ -62,26 +63,20 @@ dispatch_on_first(controller_command, {ck.ControllerArrays: _paper_command, rb.R
 dispatch_on_first(current_commands, {ck.ControllerArrays: _paper_current, rb.RoscoArrays: _rosco_current})
 
 
-class PythonStepped:
+class PythonStepped(Controller):
     """A compiled controller (ROSCO, the paper's) without its arrays: the loops then step
     it from Python, as a user's controller (for comparison and debugging)."""
 
-    def __init__(self, controller):
+    def __init__(self, controller: Controller):
         self.controller = controller
-        self.params = getattr(controller, "params", None)
+        self.name = controller.name
 
-    def reset(self, time: float, rotor_speed: float, pitch: float, torque: float) -> None:
-        self.controller.reset(time, rotor_speed, pitch, torque)
+    def reset(self, measurements: Measurements) -> None:
+        self.controller.reset(measurements)
 
-    def step(self, time: float, rotor_speed: float, wind_speed: float, hub_velocity: float = 0.0,
-             pitch: float | None = None, torque: float | None = None):
-        return self.controller.step(time, rotor_speed, wind_speed, hub_velocity, pitch, torque)
+    def step(self, measurements: Measurements) -> Command:
+        return self.controller.step(measurements)
 
     @property
     def operating_point_wind(self) -> float:
-        return float(getattr(self.controller, "operating_point_wind", math.nan))
-
-    def set_platform_motion(self, fore_aft_acceleration: float, rotational_acceleration: float) -> None:
-        motion = getattr(self.controller, "set_platform_motion", None)
-        if motion is not None:
-            motion(fore_aft_acceleration, rotational_acceleration)
+        return self.controller.operating_point_wind

@@ -21,7 +21,7 @@ import xarray as xr
 from fowtsim._numerics import njit
 from fowtsim.aero.rotor import RotorDisk
 from fowtsim.aero.steady import shaft_to_inertial
-from fowtsim.control.strategies import PaperController
+from fowtsim.control.interface import Controller, Measurements, as_controller
 from fowtsim.errors import SimulationError
 from fowtsim.model.turbine import Turbine
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
@@ -72,7 +72,7 @@ class FixedTurbine:
     turbine: Turbine
     disk: RotorDisk
     wind: WindField
-    controller: PaperController
+    controller: Controller  # or an object with the older positional reset/step (as_controller)
     dt: float
     wind_signal: str = "rotor_average"
 
@@ -83,6 +83,7 @@ class FixedTurbine:
         # a fixed tower: the platform frame is the inertial one, the rotor stays at rest
         self.shaft = shaft_to_inertial(rotor.shaft_tilt)
         self.apex = np.array([rotor.apex_offset[0], 0.0, rotor.hub_height])
+        self.controller = as_controller(self.controller)
 
     def run(self, duration: float, rotor_speed: float, pitch: float, torque: float) -> xr.Dataset:
         """Simulate ``duration`` seconds from the given initial rotor speed [rad/s], pitch
@@ -95,7 +96,8 @@ class FixedTurbine:
         out = np.full((n_steps + 1, N_ROTOR_RECORD), np.nan)
         rotor = rotor_arrays(self.disk, self.wind, self.shaft, self.apex)
         hub_weight = 1.0 if self.wind_signal == "hub" else 0.0
-        self.controller.reset(0.0, rotor_speed, pitch, torque)
+        gear = self.turbine.drivetrain.gearbox_ratio
+        self.controller.reset(Measurements(0.0, rotor_speed, rotor_speed * gear, pitch, torque))
         if compiled_controller(self.controller):
             done = fixed_loop(n_steps, self.dt, float(rotor_speed), self.drivetrain(), hub_weight, rotor,
                               self.controller.packed(), out)
@@ -106,7 +108,7 @@ class FixedTurbine:
             raise SimulationError(f"rotor run away or non-finite loads at t = {done * self.dt:.2f} s "
                                f"(rotor speed {out[done, 0]:.4f} rad/s)")
         ds = xr.Dataset(channel_variables(ROTOR_CHANNELS, out), coords={"time": ("time", t, {"units": "s"})})
-        name = getattr(getattr(self.controller, "params", None), "name", type(self.controller).__name__)
+        name = self.controller.name
         ds.attrs.update(turbine=self.turbine.name, strategy=name, wind_signal=self.wind_signal, dt=self.dt,
                         n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth)
         return ds
@@ -127,8 +129,9 @@ class FixedTurbine:
             if not np.isfinite(hub[3]) or not omega > 0.0 or omega > 10.0:
                 return n
             signal = hub_weight * hh + (1.0 - hub_weight) * ra
-            new_pitch, new_torque = self.controller.step(t, omega, signal, 0.0, pitch, torque)
+            command = self.controller.step(Measurements(t, omega, omega * gear, pitch, torque, signal, hh, ra))
+            out[n, C_WIND_OP] = self.controller.operating_point_wind
             f = (hub[3] - gear * torque) / inertia
             omega, f_prev = _advance(omega, f, f_prev, self.dt, n)
-            pitch, torque = float(new_pitch), float(new_torque)
+            pitch, torque = command.collective_pitch, command.torque
         return n_steps + 1

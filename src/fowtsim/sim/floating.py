@@ -37,6 +37,7 @@ from fowtsim._numerics import njit
 from fowtsim.aero.rotor import RotorDisk
 from fowtsim.aero.steady import shaft_to_inertial
 from fowtsim.control import controller as ck
+from fowtsim.control.interface import Measurements, as_controller
 from fowtsim.control.strategies import PaperController
 from fowtsim.errors import ModelError, SimulationError
 from fowtsim.model.platform import DOF_NAMES
@@ -251,6 +252,7 @@ class FloatingTurbine:
 
     def __post_init__(self) -> None:
         check_wind_signal(self.wind_signal)
+        self.controller = as_controller(self.controller)
         if self.thrust_ramp < 0:
             raise ModelError(f"thrust ramp must be >= 0 s, got {self.thrust_ramp}")
         if compiled_controller(self.controller) and abs(self.controller.dt - self.platform.dt) > 1e-12:
@@ -304,10 +306,10 @@ class FloatingTurbine:
                       np.full((n + 1, n_lines), np.nan))
         run = _Run(platform_state(y, model), Forcing(external, self.ramp), model.packed(), self.rotor.arrays(),
                    self.rotor.drivetrain(), step_work(N_STATE, model.lines.n_lines), rec)
-        self.controller.reset(0.0, rotor_speed, pitch, torque)
+        gear = self.turbine.drivetrain.gearbox_ratio
+        self.controller.reset(Measurements(0.0, rotor_speed, rotor_speed * gear, pitch, torque))
         meta = dict(meta or {})
-        name = getattr(getattr(self.controller, "params", None), "name", type(self.controller).__name__)
-        meta.update(turbine=self.turbine.name, strategy=name, wind_signal=self.wind_signal,
+        meta.update(turbine=self.turbine.name, strategy=self.controller.name, wind_signal=self.wind_signal,
                     thrust_ramp=self.thrust_ramp, n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth,
                     platform=model.platform.name, waves=model.waves.description, dt=model.dt,
                     drag_model=model.drag_model, mooring_model=model.mooring_model)
@@ -501,7 +503,7 @@ def imposed_motion(turbine: Turbine, disk: RotorDisk, wind: WindField, controlle
     rotor = RotorOnPlatform(turbine, disk, wind)
     rec_rotor = np.full((n_steps + 1, N_ROTOR_RECORD), np.nan)
     rec_force = np.full((n_steps + 1, 6), np.nan)
-    controller.reset(0.0, rotor_speed, pitch, torque)
+    controller.reset(Measurements(0.0, rotor_speed, rotor_speed * turbine.drivetrain.gearbox_ratio, pitch, torque))
     done = imposed_motion_loop(n_steps, dt, q, v, float(rotor_speed), rotor.arrays(), rotor.drivetrain(),
                                controller.packed(), 1.0 if wind_signal == "hub" else 0.0, rec_rotor, rec_force)
     if done < n_steps + 1:
@@ -511,6 +513,6 @@ def imposed_motion(turbine: Turbine, disk: RotorDisk, wind: WindField, controlle
     data.update(channel_variables(ROTOR_CHANNELS, rec_rotor))
     data.update(channel_variables(ROTOR_LOAD_CHANNELS, rec_force))
     ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})})
-    name = getattr(getattr(controller, "params", None), "name", "controller")
+    name = controller.name
     ds.attrs.update(turbine=turbine.name, strategy=name, wind_signal=wind_signal, dt=dt)
     return ds

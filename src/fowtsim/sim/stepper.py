@@ -1,6 +1,7 @@
 """The floating turbine advanced one step at a time from Python: the path of a controller
 without compiled arrays (a user's class) and of MoorDyn lines, and the step API of
-:class:`fowtsim.cases.simulation.Simulation` for control research.
+:class:`fowtsim.cases.simulation.Simulation` for control research. The controller gets
+the :class:`fowtsim.control.interface.Measurements` of the new state.
 
 Each :meth:`FloatingStepper.step` is the compiled :func:`fowtsim.sim.floating.floating_step`
 (the same ABM4 step as the compiled loop), MoorDyn advanced to the predicted state before
@@ -10,9 +11,9 @@ it, then the controller's ``step`` with the new measurements; commands given wit
 
 from __future__ import annotations
 
-import numpy as np
 import xarray as xr
 
+from fowtsim.control.interface import Measurements
 from fowtsim.sim.floating import FloatingTurbine, floating_step
 from fowtsim.sim.moordyn_coupling import MoorDynCoupling
 from fowtsim.sim.state import C_WIND_OP, OMEGA
@@ -27,7 +28,6 @@ class FloatingStepper:
         self.pitch, self.torque = float(pitch), float(torque)
         self.steps_done = 0
         self._override: tuple[float | None, float | None] | None = None
-        self._motion = getattr(sim.controller, "set_platform_motion", None)
         self.moordyn = None
         model = sim.platform
         if model.mooring_model == "moordyn":
@@ -74,14 +74,14 @@ class FloatingStepper:
         self.steps_done = n + 1
         if status:
             sim._fail(status, n + 1, st.y)
-        signal = hh if sim.wind_signal == "hub" else ra
-        if self._motion is not None:
-            acc = st.f_hist[0]
-            self._motion(acc[6] + sim.apex_body[2] * acc[10], acc[10])
-        new = sim.controller.step((n + 1) * dt, st.y[OMEGA], signal, xdot, self.pitch, self.torque)
-        self.pitch, self.torque = float(new[0]), float(new[1])
-        # WindOp: the controller's operating-point wind where it has one (the paper's), else NaN
-        rec.rotor[n + 1, C_WIND_OP] = getattr(sim.controller, "operating_point_wind", np.nan)
+        y, acc = st.y, st.f_hist[0]  # the newest derivative: the nacelle accelerations
+        command = sim.controller.step(Measurements(
+            time=(n + 1) * dt, rotor_speed=y[OMEGA], generator_speed=y[OMEGA] * run.drive.gear, pitch=self.pitch,
+            torque=self.torque, wind_signal=hh if sim.wind_signal == "hub" else ra, hub_wind=hh,
+            rotor_average_wind=ra, hub_velocity=xdot, fore_aft_acceleration=acc[6] + sim.apex_body[2] * acc[10],
+            rotational_acceleration=acc[10], platform_pitch=y[4], platform_pitch_rate=y[10]))
+        self.pitch, self.torque = command.collective_pitch, command.torque
+        rec.rotor[n + 1, C_WIND_OP] = sim.controller.operating_point_wind
 
     def dataset(self, meta: dict) -> xr.Dataset:
         """The channels of the steps done so far."""
