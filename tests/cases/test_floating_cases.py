@@ -59,8 +59,9 @@ def test_floating_cases_run_and_summarise(tmp_path):
       "control": {"strategy": "modified", "parameters": {"pitch_omgea": 0.04}}},
      r"control: parameters.pitch_omgea: unknown parameter of strategy 'modified' \(known: constant_k_beta"),
     ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12},
-      "control": {"strategy": "modified", "parameters": {"pitch_omega": "0.04 rad/s"}}},
-     r"parameters.pitch_omega: expected a number in rad/s \(without a unit\), got '0.04 rad/s'"),
+      "control": {"strategy": "modified", "parameters": {"pitch_omega": "0.04 m/s"}}},
+     r"parameters.pitch_omega: expected a number in rad/s or with one of the units rad/s, deg/s, Hz, "
+     r"got '0.04 m/s'"),
     ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12},
       "control": {"strategy": "detuned", "parameters": {"relative_wind": "yes"}}}, "expected true or false"),
     ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12},
@@ -133,3 +134,16 @@ def test_a_windio_turbine_runs_on_the_platform():
     assert float(late.RotSpeed.mean()) == pytest.approx(7.56, rel=0.01)
     assert float(late.GenPwr.mean()) == pytest.approx(15000.0 * 0.998, rel=0.01)
     assert 1.5 < float(late.PtfmPitch.mean()) < 4.0 and float(late.PtfmPitch.std()) < 0.2
+
+
+def test_strategy_parameters_take_units():
+    """A bare number is in the key's case-file unit; a string may carry a unit."""
+    from fowtsim.cases.schema import strategy_overrides
+
+    bare = strategy_overrides("modified", {"max_pitch_rate": 8.0, "constant_k_beta": 3.54, "pitch_omega": 0.04})
+    written = strategy_overrides("modified", {"max_pitch_rate": "8 deg/s", "constant_k_beta": "3.54 deg/(m/s)",
+                                              "pitch_omega": "0.04 rad/s"})
+    assert bare == written
+    assert bare["max_pitch_rate"] == pytest.approx(np.deg2rad(8.0), rel=1e-15)
+    assert strategy_overrides("modified", {"wind_filter": "0.1 Hz"})["wind_filter"] == pytest.approx(0.2 * np.pi)
+    assert strategy_overrides("modified", {"max_pitch_rate": "0.1 rad/s"})["max_pitch_rate"] == 0.1

@@ -21,6 +21,7 @@ has no platform or waves.
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 from typing import Literal
 
@@ -199,7 +200,8 @@ class Control(_Strict):
         default_factory=dict,
         description="overrides of the paper-family strategy's parameters, checked when the case is read: "
                     "pitch_omega, torque_omega, wind_filter, hub_velocity_filter [rad/s], pitch_zeta, "
-                    "torque_zeta [-], constant_k_beta [deg/(m/s)], max_pitch_rate [deg/s], relative_wind, "
+                    "torque_zeta [-], constant_k_beta [deg/(m/s)], max_pitch_rate [deg/s] (a number in "
+                    "that unit, or a string with a unit: \"8 deg/s\"), relative_wind, "
                     "k_tau [true/false], k_beta [none/constant/scheduled], feedback_form "
                     "[linearised/schedule]; for strategy python, the arguments of the user's class")
     discon: str | None = Field(None, description="DISCON.IN for strategy rosco (default: the UMaineSemi one)")
@@ -212,37 +214,68 @@ class Control(_Strict):
         return self
 
 
-# units of the numeric strategy parameters as a case file gives them
-_PARAMETER_UNITS = {"pitch_omega": "rad/s", "pitch_zeta": "-", "torque_omega": "rad/s", "torque_zeta": "-",
-                    "constant_k_beta": "deg/(m/s)", "wind_filter": "rad/s", "hub_velocity_filter": "rad/s",
-                    "max_pitch_rate": "deg/s"}
+# the numeric strategy parameters: (the unit a bare number is in, {unit: factor to SI})
+_RATE = {"rad/s": 1.0, "deg/s": math.pi / 180.0, "Hz": 2.0 * math.pi}
+STRATEGY_PARAMETER_UNITS = {
+    "pitch_omega": ("rad/s", _RATE), "torque_omega": ("rad/s", _RATE), "wind_filter": ("rad/s", _RATE),
+    "hub_velocity_filter": ("rad/s", _RATE), "pitch_zeta": ("-", {"-": 1.0}), "torque_zeta": ("-", {"-": 1.0}),
+    "constant_k_beta": ("deg/(m/s)", {"deg/(m/s)": math.pi / 180.0, "rad/(m/s)": 1.0}),
+    "max_pitch_rate": ("deg/s", {"deg/s": math.pi / 180.0, "rad/s": 1.0}),
+}
+_NUMBER_WITH_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(\S.*?)?\s*$")
 
 
-def _check_strategy_parameters(name: str, parameters: dict) -> None:
-    """Reject, when the case is read, a strategy parameter that does not exist or has the
-    wrong type, naming the key (the strategy itself checks the values when it is built)."""
+def strategy_overrides(name: str, parameters: dict) -> dict:
+    """The ``control.parameters`` of a paper-family strategy in SI units, checked: an
+    unknown key, a wrong type or a unit of the wrong kind is an error naming
+    ``parameters.KEY``. A bare number is in the key's case-file unit
+    (:data:`STRATEGY_PARAMETER_UNITS`); a string may carry a unit (``"8 deg/s"``)."""
     from dataclasses import fields
 
-    from fowtsim.control.strategies import StrategyParameters, strategy
+    from fowtsim.control.strategies import StrategyParameters
 
     kinds = {f.name: str(f.type) for f in fields(StrategyParameters) if f.name != "name"}
+    out = {}
     for key, value in parameters.items():
         where = f"parameters.{key}"
         if key not in kinds:
             raise ValueError(f"{where}: unknown parameter of strategy {name!r} (known: {', '.join(sorted(kinds))})")
         kind = kinds[key]
-        if kind == "bool" and not isinstance(value, bool):
-            raise ValueError(f"{where}: expected true or false, got {value!r}")
-        if kind.startswith("float") and (isinstance(value, bool) or not isinstance(value, (int, float))):
-            raise ValueError(f"{where}: expected a number in {_PARAMETER_UNITS[key]} (without a unit), got {value!r}")
-        if kind == "str" and not isinstance(value, str):
-            raise ValueError(f"{where}: expected a name, got {value!r}")
-        if isinstance(value, float) and not math.isfinite(value):
-            raise ValueError(f"{where}: expected a finite number, got {value!r}")
+        if kind == "bool":
+            if not isinstance(value, bool):
+                raise ValueError(f"{where}: expected true or false, got {value!r}")
+        elif kind == "str":
+            if not isinstance(value, str):
+                raise ValueError(f"{where}: expected a name, got {value!r}")
+        else:
+            unit, factors = STRATEGY_PARAMETER_UNITS[key]
+            if isinstance(value, str):
+                m = _NUMBER_WITH_UNIT.match(value)
+                written = (m.group(2) or unit).replace(" ", "") if m else None
+                if m is None or written not in factors:
+                    raise ValueError(f"{where}: expected a number in {unit} or with one of the units "
+                                     f"{', '.join(factors)}, got {value!r}")
+                number, factor = float(m.group(1)), factors[written]
+            elif isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(f"{where}: expected a number in {unit}, got {value!r}")
+            else:
+                number, factor = float(value), factors[unit]
+            if not math.isfinite(number):
+                raise ValueError(f"{where}: expected a finite number, got {value!r}")
+            value = number * factor
+        out[key] = value
+    return out
+
+
+def _check_strategy_parameters(name: str, parameters: dict) -> None:
+    """Reject, when the case is read, parameters the strategy cannot take (naming the key)."""
+    from fowtsim.control.strategies import strategy
+
     try:
-        strategy(name, **{k: v for k, v in parameters.items() if k not in ("max_pitch_rate", "constant_k_beta")})
+        strategy(name, **strategy_overrides(name, parameters))
     except ValueError as exc:  # ControlError: a value the strategy cannot take
-        raise ValueError(f"parameters: {exc}") from None
+        msg = str(exc)
+        raise ValueError(msg if msg.startswith("parameters.") else f"parameters: {msg}") from None
 
 
 class FixedTurbineCase(_Strict):

@@ -6,10 +6,8 @@ from __future__ import annotations
 import importlib
 from pathlib import Path
 
-import numpy as np
-
 from fowtsim.cases.control_study import control_schedule
-from fowtsim.cases.schema import Control, Wind
+from fowtsim.cases.schema import Control, Wind, strategy_overrides
 from fowtsim.control.schedule import ControlError
 from fowtsim.control.strategies import PaperController, strategy
 from fowtsim.io.turbines import umaine_semi_dir
@@ -37,15 +35,11 @@ def build_wind(w: Wind, duration: float, dt: float, hub_height: float, source: P
 
 
 def strategy_parameters(c: Control):
-    """The paper-family strategy of a case's control block with its overrides (None for
-    rosco/python). Rates and gains of the case file are in deg/s and deg/(m/s)."""
+    """The paper-family strategy of a case's control block with its overrides in SI (None
+    for rosco/python)."""
     if c.strategy in ("rosco", "python"):
         return None
-    overrides = dict(c.parameters)
-    for key in ("max_pitch_rate", "constant_k_beta"):
-        if key in overrides:
-            overrides[key] = np.deg2rad(float(overrides[key]))
-    return strategy(c.strategy, **overrides)
+    return strategy(c.strategy, **strategy_overrides(c.strategy, c.parameters))
 
 
 def turbine_schedule(turbine, c: Control, n_radial: int, n_azimuth: int):
