@@ -59,9 +59,10 @@ _MAX_BRENT = 100
 _HALF_PI = 0.5 * math.pi
 _LOSS_CUTOFF = 30.0  # exp(-30) ~ 1e-13: F = 1 to round-off beyond this exponent
 
-# outputs of the sector solve, in this order (sin and cos of phi are kept for the warm start)
-OUT_PHI, OUT_ALPHA, OUT_A, OUT_AP, OUT_W, OUT_CN, OUT_CT, OUT_F, OUT_SIN, OUT_COS = range(10)
-N_OUT = 10
+# outputs of the sector solve, in this order (sin and cos of phi are kept for the warm start;
+# u, v are the axial and tangential induced velocities a V_x, a' V_y, the dynamic inflow's input)
+OUT_PHI, OUT_ALPHA, OUT_A, OUT_AP, OUT_W, OUT_CN, OUT_CT, OUT_F, OUT_SIN, OUT_COS, OUT_U, OUT_V = range(12)
+N_OUT = 12
 
 # columns of the per-station scratch array
 _W_PHI, _W_RES, _W_SLOPE, _W_STATUS, _W_SIN, _W_COS = range(6)
@@ -217,6 +218,48 @@ def _store(out, phi, sphi, cphi, vx, vy, evaluated):
     out[OUT_CN] = cn
     out[OUT_CT] = ct
     out[OUT_F] = F
+    out[OUT_U] = u
+    out[OUT_V] = v
+
+
+@njit
+def sector_at_induction(vx, vy, u, v, theta, polars, out):
+    """The sector's solution when its induced velocities are given (u axial, v
+    tangential, as the dynamic inflow sets them) instead of solved for: inflow angle
+    phi = atan2(V_x - u, V_y + v) (Eq. 3 with a = u / V_x, a' = v / V_y), Eqs. (4), (7),
+    (8). ``out`` holds the quasi-steady solution on entry (its loss factor is kept)."""
+    ux = vx - u
+    uy = vy + v
+    w = math.sqrt(ux * ux + uy * uy)
+    if w > 0.0:
+        sphi, cphi = ux / w, uy / w
+    else:
+        sphi, cphi = 0.0, 1.0
+    # the filtered angle is near the quasi-steady one: a rotation of it, without atan2
+    sd = sphi * out[OUT_COS] - cphi * out[OUT_SIN]
+    cd = cphi * out[OUT_COS] + sphi * out[OUT_SIN]
+    if cd > 0.0 and abs(sd) <= _SMALL_STEP:
+        phi = out[OUT_PHI] + _asin_small(sd)
+    else:
+        phi = math.atan2(ux, uy)
+    alpha = phi - theta
+    if alpha > math.pi:
+        alpha -= 2.0 * math.pi
+    elif alpha < -math.pi:
+        alpha += 2.0 * math.pi
+    cl = uniform_lookup(polars.cl, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
+    cd_ = uniform_lookup(polars.cd, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
+    out[OUT_PHI] = phi
+    out[OUT_SIN] = sphi
+    out[OUT_COS] = cphi
+    out[OUT_ALPHA] = alpha
+    out[OUT_A] = u / vx if vx != 0.0 else 0.0
+    out[OUT_AP] = v / vy if vy != 0.0 else 0.0
+    out[OUT_W] = w
+    out[OUT_CN] = cl * cphi + cd_ * sphi
+    out[OUT_CT] = cl * sphi - cd_ * cphi
+    out[OUT_U] = u
+    out[OUT_V] = v
 
 
 @njit

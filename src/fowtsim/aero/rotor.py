@@ -14,12 +14,22 @@ sin(gamma) e_r is the normal of the coned surface it sweeps.
 Each sector carries 1/N_theta of the annulus: Eq. (5) dF_n = rho W^2 B c C_n dr / (2 N_theta)
 and Eq. (6) dM = r dF_t. The sectors are fixed in space; the wind differs between them,
 which gives the out-of-plane moments and in-plane forces of a non-uniform inflow.
+
+Curved blade (``geometry="curved"``, beyond the paper; CCBlade's construction). The
+precurve c(s) (out of plane, downwind positive) and presweep w(s) (in plane, against
+the motion) offset each station from the coned pitch axis: the station sits at
+(-r sin(gamma) + c cos(gamma)) e_x + (r cos(gamma) + c sin(gamma)) e_r - w e_t; its local
+cone gamma_i = gamma - atan(dc/ds) tilts its normal e_n; the rotation's velocity at the
+offset point gives V_y = Omega (distance from the axis) and adds Omega (-w) sin(gamma_i)
+to V_x (the sweep term); the element's length is measured along the curve. The tip loss
+and the local solidity keep the straight-blade radius r, and Cp, Ct keep the area
+pi (R_tip cos(gamma))^2, as CCBlade does. The straight blade is this with c = w = 0.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import NamedTuple
 
 import numpy as np
@@ -27,7 +37,9 @@ import numpy as np
 from fowtsim._numerics import njit
 from fowtsim._numerics.wrench import add_force
 from fowtsim.aero import bemt
+from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY, DynamicInflow, InflowState, filter_induction
 from fowtsim.aero.polars import DEFAULT_ALPHA_STEP_DEG, PolarTable, StationPolars, tabulate_polars
+from fowtsim.model.choices import BLADE_GEOMETRIES
 from fowtsim.model.rotor import ModelError, Rotor
 
 # hub loads in the shaft frame
@@ -37,16 +49,18 @@ HUB_FX, HUB_FY, HUB_FZ, HUB_MX, HUB_MY, HUB_MZ = range(6)
 class DiskArrays(NamedTuple):
     """The disk as :func:`disk_loads_kernel` reads it (:meth:`RotorDisk.arrays`)."""
 
-    r: np.ndarray         # (N_r,) sector mid-radius from the apex along the blade [m]
-    dr: float             # radial width [m]
+    r: np.ndarray         # (N_r,) station distance from the apex along the straight pitch axis [m]
+    ds: np.ndarray        # (N_r,) element length along the blade [m]
     chord: np.ndarray     # (N_r,) chord [m]
     twist: np.ndarray     # (N_r,) twist [rad]
     sigma_p: np.ndarray   # (N_r,) local solidity B c / (2 pi r) [-]
     c_tip: np.ndarray     # (N_r,) Prandtl tip-loss constants (inf: no loss)
     c_hub: np.ndarray     # (N_r,) hub-loss constants
-    e_n: np.ndarray       # (N_theta, 3) normal of the coned surface, shaft frame
+    axis_ratio: np.ndarray  # (N_r,) distance of the station from the shaft axis over r [-] (cos(cone) if straight)
+    sweep_inflow: np.ndarray   # (N_r,) in-plane offset along the motion times sin(local cone) [m]
+    e_n: np.ndarray       # (N_r, N_theta, 3) normal of the locally coned surface, shaft frame
     e_t: np.ndarray       # (N_theta, 3) direction of blade motion
-    e_s: np.ndarray       # (N_theta, 3) along the coned blade
+    position: np.ndarray  # (N_r, N_theta, 3) sector points relative to the apex [m]
     n_blades: float       # number of blades B
     rho: float            # air density [kg/m^3]
     cl: np.ndarray        # (N_r, n_alpha) lift per station on the uniform alpha grid
@@ -64,20 +78,34 @@ class BemtMemory(NamedTuple):
     work: np.ndarray      # (N_theta, N_WORK + 2) scratch
 
 
+
+
 @dataclass(frozen=True)
 class RotorDisk:
     """The packed arrays of a rotor discretised into sectors (built once per case).
 
     Attributes
     ----------
-    r : (N_r,) distance of the sector mid-radius from the apex along the blade [m]
-        (``r_i = R_hub + (i - 0.5) dr`` as in Eq. 33).
-    dr : radial width [m].
+    r : (N_r,) distance of the station from the apex along the straight pitch axis [m]
+        (``r_i = R_hub + (i - 0.5) dr`` as in Eq. 33); the tip and hub losses and the
+        local solidity use it.
+    dr : radial width along the pitch axis [m].
     chord, twist, sigma_p : (N_r,) chord [m], twist [rad], local solidity B c / (2 pi r).
     psi : (N_theta,) sector mid-azimuths [rad].
-    e_n, e_t, e_s : (N_theta, 3) unit vectors of each azimuth in the shaft frame.
+    e_r, e_t : (N_theta, 3) radial and blade-motion directions of each azimuth, shaft frame.
     polars : PolarTable with one row per radial station.
     c_tip, c_hub : (N_r,) Prandtl loss constants (``inf`` where a loss is switched off).
+    geometry : ``"straight"`` (the blade along its coned pitch axis, the paper) or
+        ``"curved"`` (the blade's precurve and presweep, as CCBlade and AeroDyn).
+    cone : (N_r,) local cone angle of each station [rad] (the precone, plus the slope of
+        the precurve for a curved blade).
+    axis_distance : (N_r,) distance of the station from the shaft axis [m].
+    axial_offset : (N_r,) position of the station along the shaft, downwind positive [m].
+    in_plane_offset : (N_r,) in-plane offset along the blade motion [m] (minus the presweep).
+    ds : (N_r,) element length along the (curved) blade [m].
+    e_n : (N_r, N_theta, 3) normal of the locally coned surface, cos(cone) e_x + sin(cone) e_r.
+    positions : (N_r, N_theta, 3) sector mid-points relative to the apex, shaft frame [m].
+    inflow : the inflow model (quasi-steady or dynamic).
     """
 
     rotor: Rotor
@@ -87,12 +115,20 @@ class RotorDisk:
     twist: np.ndarray
     sigma_p: np.ndarray
     psi: np.ndarray
-    e_n: np.ndarray
+    e_r: np.ndarray
     e_t: np.ndarray
-    e_s: np.ndarray
     polars: PolarTable
     c_tip: np.ndarray
     c_hub: np.ndarray
+    geometry: str
+    cone: np.ndarray
+    axis_distance: np.ndarray
+    axial_offset: np.ndarray
+    in_plane_offset: np.ndarray
+    ds: np.ndarray
+    e_n: np.ndarray
+    positions: np.ndarray
+    inflow: DynamicInflow = DynamicInflow()
 
     @property
     def n_radial(self) -> int:
@@ -102,13 +138,21 @@ class RotorDisk:
     def n_azimuth(self) -> int:
         return self.psi.size
 
+    @property
+    def is_curved(self) -> bool:
+        """Whether the stations sit off the straight coned pitch axis."""
+        return self.geometry == "curved" and self.rotor.blade.is_curved
+
     @classmethod
     def from_rotor(cls, rotor: Rotor, n_radial: int = 50, n_azimuth: int = 36,
                    tip_loss: bool = True, hub_loss: bool = True,
-                   alpha_step_deg: float = DEFAULT_ALPHA_STEP_DEG) -> "RotorDisk":
+                   alpha_step_deg: float = DEFAULT_ALPHA_STEP_DEG, geometry: str = "straight",
+                   inflow: DynamicInflow | None = None) -> "RotorDisk":
         """Discretise ``rotor`` into ``n_radial`` x ``n_azimuth`` sectors (paper: 50 x 36)."""
         if n_radial < 1 or n_azimuth < 1:
             raise ModelError(f"rotor disk needs n_radial, n_azimuth >= 1, got {n_radial}, {n_azimuth}")
+        if geometry not in BLADE_GEOMETRIES:
+            raise ModelError(f"blade geometry must be one of {BLADE_GEOMETRIES}, got {geometry!r}")
         blade = rotor.blade
         dr = blade.length / n_radial
         span = (np.arange(n_radial) + 0.5) * dr
@@ -120,25 +164,75 @@ class RotorDisk:
         psi = (np.arange(n_azimuth) + 0.5) * 2.0 * np.pi / n_azimuth
         e_x = np.array([1.0, 0.0, 0.0])
         e_r = np.stack([np.zeros_like(psi), -np.sin(psi), np.cos(psi)], axis=1)
-        e_t = np.cross(e_x, e_r)
-        cg, sg = math.cos(rotor.cone_angle), math.sin(rotor.cone_angle)
-        e_s = cg * e_r - sg * e_x
-        e_n = cg * e_x + sg * e_r
+        e_t = np.ascontiguousarray(np.cross(e_x, e_r))
+        gamma = rotor.cone_angle
+        cg, sg = math.cos(gamma), math.sin(gamma)
+        if geometry == "curved" and blade.is_curved:  # == is_curved of the disk being built
+            cone, axis_distance, axial_offset, in_plane_offset, ds = _curved_stations(rotor, span, dr)
+            c, s = np.cos(cone)[:, None, None], np.sin(cone)[:, None, None]
+            e_n = c * e_x + s * e_r[None, :, :]
+            positions = (axial_offset[:, None, None] * e_x + axis_distance[:, None, None] * e_r[None, :, :]
+                         + in_plane_offset[:, None, None] * e_t[None, :, :])
+        else:
+            cone, axis_distance, axial_offset = np.full(n_radial, gamma), r * cg, -r * sg
+            in_plane_offset, ds = np.zeros(n_radial), np.full(n_radial, dr)
+            e_n = np.broadcast_to(cg * e_x + sg * e_r, (n_radial, n_azimuth, 3))
+            positions = r[:, None, None] * (cg * e_r - sg * e_x)[None, :, :]
         return cls(rotor=rotor, r=r, dr=dr, chord=chord, twist=twist,
-                   sigma_p=rotor.n_blades * chord / (2.0 * np.pi * r), psi=psi,
-                   e_n=e_n, e_t=np.ascontiguousarray(e_t), e_s=e_s,
+                   sigma_p=rotor.n_blades * chord / (2.0 * np.pi * r), psi=psi, e_r=e_r, e_t=e_t,
                    polars=tabulate_polars(blade, span + blade.span[0], alpha_step_deg),
-                   c_tip=np.array([c[0] for c in losses]), c_hub=np.array([c[1] for c in losses]))
+                   c_tip=np.array([c[0] for c in losses]), c_hub=np.array([c[1] for c in losses]),
+                   geometry=geometry, cone=cone, axis_distance=axis_distance, axial_offset=axial_offset,
+                   in_plane_offset=in_plane_offset, ds=ds, e_n=np.ascontiguousarray(e_n),
+                   positions=np.ascontiguousarray(positions), inflow=inflow or DynamicInflow())
+
+    def with_inflow(self, inflow: DynamicInflow) -> "RotorDisk":
+        """The same disk with another inflow model."""
+        return replace(self, inflow=inflow)
 
     def arrays(self) -> DiskArrays:
         rotor, p = self.rotor, self.polars
-        return DiskArrays(self.r, float(self.dr), self.chord, self.twist, self.sigma_p, self.c_tip, self.c_hub,
-                          self.e_n, self.e_t, self.e_s, float(rotor.n_blades), float(rotor.air_density),
+        sweep_inflow = self.in_plane_offset * np.sin(self.cone)
+        # a straight blade: exactly cos(precone), so V_y is Omega r cos(precone) as Eq. (3) writes it
+        axis_ratio = self.axis_distance / self.r if self.is_curved else np.full(self.n_radial,
+                                                                                 math.cos(rotor.cone_angle))
+        return DiskArrays(self.r, self.ds, self.chord, self.twist, self.sigma_p, self.c_tip, self.c_hub,
+                          axis_ratio, sweep_inflow, self.e_n, self.e_t, self.positions,
+                          float(rotor.n_blades), float(rotor.air_density),
                           p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha))
+
+    def inflow_state(self) -> InflowState:
+        """A fresh state of the inflow model for this disk."""
+        return self.inflow.state(self.axis_distance, self.n_azimuth)
 
     def sector_positions(self) -> np.ndarray:
         """Sector mid-points relative to the apex in the shaft frame, (N_r, N_theta, 3) [m]."""
-        return self.r[:, None, None] * self.e_s[None, :, :]
+        return self.positions
+
+
+def _curved_stations(rotor: Rotor, span: np.ndarray, dr: float):
+    """Cone angle, distance from the axis, position along the shaft, in-plane offset and
+    element length of stations at ``span`` of a curved blade (CCBlade's construction):
+    the offsets are taken in the coned blade frame, the local cone from the precurve's
+    slope over the element, the element length along the curve."""
+    blade = rotor.blade
+    at = blade.span - blade.span[0]
+    crv = blade.precurve if blade.precurve.size else np.zeros(at.size)
+    swp = blade.presweep if blade.presweep.size else np.zeros(at.size)
+    gamma = rotor.cone_angle
+    cg, sg = math.cos(gamma), math.sin(gamma)
+    lo, hi = span - 0.5 * dr, span + 0.5 * dr
+    d_crv = np.interp(hi, at, crv) - np.interp(lo, at, crv)
+    d_swp = np.interp(hi, at, swp) - np.interp(lo, at, swp)
+    c_mid = np.interp(span, at, crv)
+    w_mid = np.interp(span, at, swp)
+    r = rotor.hub_radius + span
+    # precurve positive downwind: a downwind slope reduces the (upwind-positive) cone
+    cone = gamma - np.arctan2(d_crv, dr)
+    axis_distance = r * cg + c_mid * sg
+    axial_offset = -r * sg + c_mid * cg
+    ds = np.sqrt(dr * dr + d_crv * d_crv + d_swp * d_swp)
+    return cone, axis_distance, axial_offset, -w_mid, ds
 
 
 @dataclass
@@ -162,54 +256,92 @@ class BemtState:
                    sectors=np.zeros(shape + (bemt.N_OUT,)), work=np.zeros((disk.n_azimuth, bemt.N_WORK + 2)))
 
 
+@njit(inline="always")
+def _station_inflow(i, wind, omega, disk, vx, vy):
+    """Axial and tangential inflow of station i's sectors (Eq. 3 without induction)."""
+    e_n, e_t = disk.e_n, disk.e_t
+    rot = omega * disk.r[i] * disk.axis_ratio[i]
+    sweep = omega * disk.sweep_inflow[i]
+    for j in range(e_t.shape[0]):
+        wx, wy, wz = wind[i, j, 0], wind[i, j, 1], wind[i, j, 2]
+        vx[j] = wx * e_n[i, j, 0] + wy * e_n[i, j, 1] + wz * e_n[i, j, 2] + sweep
+        vy[j] = rot - (wx * e_t[j, 0] + wy * e_t[j, 1] + wz * e_t[j, 2])
+
+
+@njit(inline="always")
+def _add_station_loads(i, disk, sectors, hub):
+    """Add station i's sector loads (Eqs. 5-6) about the apex to ``hub``."""
+    e_n, e_t, position = disk.e_n, disk.e_t, disk.position
+    n_t = e_t.shape[0]
+    q_c = 0.5 * disk.rho * disk.chord[i] * (disk.n_blades / n_t * disk.ds[i])
+    for j in range(n_t):
+        w = sectors[i, j, bemt.OUT_W]
+        fn = q_c * w * w * sectors[i, j, bemt.OUT_CN]
+        ft = q_c * w * w * sectors[i, j, bemt.OUT_CT]
+        fx = fn * e_n[i, j, 0] + ft * e_t[j, 0]
+        fy = fn * e_n[i, j, 1] + ft * e_t[j, 1]
+        fz = fn * e_n[i, j, 2] + ft * e_t[j, 2]
+        add_force(hub, position[i, j, 0], position[i, j, 1], position[i, j, 2], fx, fy, fz)
+
+
 @njit
-def disk_loads_kernel(wind, omega, pitch, disk, memory, warm, hub):
+def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
     """BEMT over all sectors and the sum of their loads about the apex (Eqs. 5-6).
 
     Parameters
     ----------
+    t : time [s] (the dynamic inflow's clock).
     wind : (N_r, N_theta, 3) relative inflow (wind minus structural velocity of the
         sector point, without rotation) in the shaft frame [m/s].
     omega, pitch : rotor speed [rad/s], collective blade pitch [rad].
     disk : :class:`DiskArrays`.
     memory : :class:`BemtMemory`, warm-start memory and sector solutions, updated.
+    inflow : :class:`fowtsim.aero.dynamic_inflow.InflowState`; with a dynamic model the
+        loads come from the filtered induction (a cold solve restarts the filter at the
+        steady solution).
     warm : start from the previous solution.
     hub : (6,) Fx, Fy, Fz, Mx, My, Mz about the apex in the shaft frame [N, N m], written.
 
     Returns the total number of residual evaluations.
     """
-    r, dr, chord, twist, sigma_p, c_tip, c_hub, e_n, e_t, e_s, n_blades, rho, cl, cd, alpha0, inv_dalpha = disk
     phi_state, slope_state, sectors, work = memory
-    n_r = r.shape[0]
-    n_t = e_n.shape[0]
+    n_r = disk.r.shape[0]
     for k in range(6):
         hub[k] = 0.0
     n_eval = 0
-    cos_cone = e_n[0, 0]  # e_n . e_x = cos(cone) for every azimuth
-    scale = n_blades / n_t * dr
     vx = work[:, bemt.N_WORK]
     vy = work[:, bemt.N_WORK + 1]
     scratch = work[:, : bemt.N_WORK]
+    dynamic = inflow.mode != MODE_QUASI_STEADY
     for i in range(n_r):
-        ri = r[i]
-        for j in range(n_t):
-            wx, wy, wz = wind[i, j, 0], wind[i, j, 1], wind[i, j, 2]
-            vx[j] = wx * e_n[j, 0] + wy * e_n[j, 1] + wz * e_n[j, 2]
-            vy[j] = omega * ri * cos_cone - (wx * e_t[j, 0] + wy * e_t[j, 1] + wz * e_t[j, 2])
-        n_eval += bemt.solve_station(vx, vy, twist[i] + pitch, sigma_p[i], c_tip[i], c_hub[i],
-                                     StationPolars(cl, cd, i, alpha0, inv_dalpha), phi_state[i],
-                                     slope_state[i], warm, sectors[i], scratch)
-        q_c = 0.5 * rho * chord[i] * scale
-        for j in range(n_t):
-            w = sectors[i, j, bemt.OUT_W]
-            fn = q_c * w * w * sectors[i, j, bemt.OUT_CN]
-            ft = q_c * w * w * sectors[i, j, bemt.OUT_CT]
-            fx = fn * e_n[j, 0] + ft * e_t[j, 0]
-            fy = fn * e_n[j, 1] + ft * e_t[j, 1]
-            fz = fn * e_n[j, 2] + ft * e_t[j, 2]
-            px, py, pz = ri * e_s[j, 0], ri * e_s[j, 1], ri * e_s[j, 2]
-            add_force(hub, px, py, pz, fx, fy, fz)
+        _station_inflow(i, wind, omega, disk, vx, vy)
+        polars = StationPolars(disk.cl, disk.cd, i, disk.alpha0, disk.inv_dalpha)
+        n_eval += bemt.solve_station(vx, vy, disk.twist[i] + pitch, disk.sigma_p[i], disk.c_tip[i], disk.c_hub[i],
+                                     polars, phi_state[i], slope_state[i], warm, sectors[i], scratch)
+        if dynamic:
+            for j in range(vx.shape[0]):
+                inflow.inflow[i, j, 0] = vx[j]
+                inflow.inflow[i, j, 1] = vy[j]
+        else:
+            _add_station_loads(i, disk, sectors, hub)
+    if dynamic:
+        if not warm:
+            inflow.clock[0] = 0.0
+        slot = filter_induction(t, sectors, inflow)
+        w_dyn, out = inflow.w, inflow.sectors
+        for i in range(n_r):
+            polars = StationPolars(disk.cl, disk.cd, i, disk.alpha0, disk.inv_dalpha)
+            theta = disk.twist[i] + pitch
+            for j in range(out.shape[1]):
+                for k in range(bemt.N_OUT):
+                    out[i, j, k] = sectors[i, j, k]
+                bemt.sector_at_induction(inflow.inflow[i, j, 0], inflow.inflow[i, j, 1], w_dyn[slot, i, j, 0],
+                                         w_dyn[slot, i, j, 1], theta, polars, out[i, j])
+            _add_station_loads(i, disk, out, hub)
     return n_eval
+
+
+_STEADY_INFLOW = DynamicInflow()  # steady loads: the induction in equilibrium with them
 
 
 def disk_loads(disk: RotorDisk, wind: np.ndarray, omega: float, pitch: float,
@@ -230,7 +362,7 @@ def disk_loads(disk: RotorDisk, wind: np.ndarray, omega: float, pitch: float,
     if state is None:
         state = BemtState.empty(disk)
     hub = np.zeros(6)
-    state.n_evals = disk_loads_kernel(wind, float(omega), float(pitch), disk.arrays(), state.memory(),
-                                      state.warm, hub)
+    state.n_evals = disk_loads_kernel(0.0, wind, float(omega), float(pitch), disk.arrays(), state.memory(),
+                                      _STEADY_INFLOW.state(disk.axis_distance, 0), state.warm, hub)
     state.warm = True
     return hub

@@ -16,12 +16,14 @@ from fowtsim.model.turbine import Turbine
 
 def control_schedule(turbine: Turbine, n_radial: int = 50, n_azimuth: int = 36,
                      pitch_tuning=(0.04, 1.0), torque_tuning=(0.08, 1.0),
-                     wind_speeds: np.ndarray | None = None) -> tuple[ControlSchedule, OperatingSchedule, RotorDisk]:
-    """The controller schedule of ``turbine`` from its steady BEMT operating points.
+                     wind_speeds: np.ndarray | None = None,
+                     blade_geometry: str = "straight") -> tuple[ControlSchedule, OperatingSchedule, RotorDisk]:
+    """The controller schedule of ``turbine`` from its steady BEMT operating points
+    (``blade_geometry``: ``straight`` or ``curved``, :class:`RotorDisk`).
 
     The default table is every 0.5 m/s from cut-in to cut-out, and every 0.05 m/s over the
     2 m/s above rated, where the gains change fastest (k_beta's transition, Eq. 29)."""
-    disk = RotorDisk.from_rotor(turbine.rotor, n_radial, n_azimuth)
+    disk = RotorDisk.from_rotor(turbine.rotor, n_radial, n_azimuth, geometry=blade_geometry)
     schedule = OperatingSchedule(turbine, SteadyRotor(disk))
     lim = turbine.limits
     if wind_speeds is None:

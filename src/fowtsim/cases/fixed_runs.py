@@ -34,7 +34,7 @@ def run_fixed_case(case: FixedTurbineCase, out_dir: str | Path | None = None,
     """Run a bottom-fixed case from the steady operating point of its mean wind speed and
     write ``NAME.nc``, ``NAME_statistics.csv`` and ``NAME.png``."""
     turbine = load_turbine(case.turbine)
-    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor.n_radial, case.rotor.n_azimuth)
+    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor)
     wind = build_wind(case.wind, case.duration, case.dt, turbine.rotor.hub_height, source)
     try:
         controller = build_controller(case.control, case.dt, turbine, cs, source)

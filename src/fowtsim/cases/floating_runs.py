@@ -42,7 +42,7 @@ def build_floating(case: FloatingTurbineCase, source: Path | None = None) -> tup
     platform, mass = build_platform(case, source)
     dt = case.time_step
     waves = build_waves(case, platform.water_depth, dt)
-    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor.n_radial, case.rotor.n_azimuth)
+    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor)
     wind = build_wind(case.wind, case.duration, dt, turbine.rotor.hub_height, source)
     try:
         model = PlatformModel.build(platform, waves, dt=dt, duration=case.duration, drag_model=case.hydro.drag,

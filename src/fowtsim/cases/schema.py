@@ -30,7 +30,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from fowtsim.cases.units import Angle, Force, Length, Moment, Speed, Time
 from fowtsim.io.errors import InputFileError
-from fowtsim.model.choices import (CONTROL_STRATEGIES, DRAG_MODELS, HYDRO_DATABASES, MASS_PRESETS, MOORING_MODELS,
+from fowtsim.model.choices import (BLADE_GEOMETRIES, CONTROL_STRATEGIES, INFLOW_MODELS, DRAG_MODELS, HYDRO_DATABASES, MASS_PRESETS, MOORING_MODELS,
                                    TURBULENCE_CLASSES, WAVE_KINDS, WIND_KINDS, WIND_SIGNALS)
 
 
@@ -162,6 +162,22 @@ class PlatformCase(_Strict):
 class Rotor(_Strict):
     n_radial: int = Field(50, ge=1, le=500, description="radial intervals N_r of the disk")
     n_azimuth: int = Field(36, ge=1, le=360, description="azimuthal intervals N_theta")
+    blade: Literal[BLADE_GEOMETRIES] = Field(
+        "straight", description="blade geometry: straight along the coned pitch axis (the paper), or curved "
+                                "with the turbine's precurve and presweep (AeroDyn's BlCrvAC, BlSwpAC; windIO's "
+                                "reference axis)")
+    inflow: Literal[INFLOW_MODELS] = Field(
+        "quasi-steady", description="induction model: quasi-steady BEMT (the paper), or dynamic inflow (Oye's "
+                                    "filter, AeroDyn's DBEMT)")
+    tau1: Time | None = Field(None, ge=0.0, description="dynamic inflow time constant tau1 [s]: default from the "
+                                                        "operating point at every step (DBEMT_Mod 2); a value "
+                                                        "keeps it constant (DBEMT_Mod 1)")
+
+    @model_validator(mode="after")
+    def _tau1_needs_dynamic(self) -> Rotor:
+        if self.tau1 is not None and self.inflow != "dynamic":
+            raise ValueError("rotor.tau1 is set but rotor.inflow is quasi-steady; set rotor.inflow: dynamic")
+        return self
 
 
 class Wind(_Strict):

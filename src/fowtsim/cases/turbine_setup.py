@@ -7,7 +7,8 @@ import importlib
 from pathlib import Path
 
 from fowtsim.cases.control_study import control_schedule
-from fowtsim.cases.schema import Control, Wind, strategy_overrides
+from fowtsim.aero.dynamic_inflow import DynamicInflow
+from fowtsim.cases.schema import Control, Rotor as RotorOptions, Wind, strategy_overrides
 from fowtsim.control.schedule import ControlError
 from fowtsim.control.strategies import PaperController, strategy
 from fowtsim.io.turbines import umaine_semi_dir
@@ -42,12 +43,16 @@ def strategy_parameters(c: Control):
     return strategy(c.strategy, **strategy_overrides(c.strategy, c.parameters))
 
 
-def turbine_schedule(turbine, c: Control, n_radial: int, n_azimuth: int):
-    """(controller schedule, operating schedule, disk) tuned as the strategy asks."""
+def turbine_schedule(turbine, c: Control, rotor: RotorOptions):
+    """(controller schedule, operating schedule, disk) tuned as the strategy asks, for the
+    case's rotor options (discretisation, blade geometry, inflow model: the schedule is
+    steady, so the inflow model only joins the disk the time loop runs)."""
     params = strategy_parameters(c)
     tuning = {} if params is None else dict(pitch_tuning=(params.pitch_omega, params.pitch_zeta),
                                             torque_tuning=(params.torque_omega, params.torque_zeta))
-    return control_schedule(turbine, n_radial, n_azimuth, **tuning)
+    cs, schedule, disk = control_schedule(turbine, rotor.n_radial, rotor.n_azimuth, blade_geometry=rotor.blade,
+                                          **tuning)
+    return cs, schedule, disk.with_inflow(DynamicInflow(rotor.inflow, rotor.tau1))
 
 
 def build_controller(c: Control, dt: float, turbine, schedule, source: Path | None):

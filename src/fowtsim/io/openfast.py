@@ -231,6 +231,8 @@ def load_openfast_turbine(fst_path: str | Path, name: str | None = None) -> Turb
         airfoils=tuple(polars[i] for i in af_ids),
         mass_span=mass_fraction * span[-1],
         mass_density=mass_density,
+        precurve=blade_table[:, 1],
+        presweep=blade_table[:, 2],
     )
     tilt = np.deg2rad(ed.float("ShftTilt"))
     overhang = ed.float("OverHang")

@@ -60,6 +60,24 @@ def _curve(data: dict, dotted: str, path: Path) -> tuple[np.ndarray, np.ndarray]
     return grid, values
 
 
+def _axis_offset(data: dict, dotted: str, path: Path, grid: np.ndarray) -> np.ndarray:
+    """The reference axis's x (prebend) or y (sweep) on ``grid`` [m]; windIO files write
+    a straight axis as a single point, which is a constant here."""
+    node = _get(data, dotted, path, default=None)
+    if node is None:
+        return np.zeros(0)
+    try:
+        at = np.atleast_1d(np.asarray(node["grid"], float))
+        values = np.atleast_1d(np.asarray(node["values"], float))
+    except (KeyError, TypeError, ValueError):
+        raise InputFileError(path, "expected a {grid, values} pair of numbers", dotted) from None
+    if at.shape != values.shape or at.size < 1:
+        raise InputFileError(path, "grid and values differ in length or are empty", dotted)
+    if at.size == 1:
+        return np.full(grid.size, values[0])
+    return np.interp(grid, at, values)
+
+
 def _airfoil(entry: dict, path: Path) -> Airfoil:
     name = entry.get("name", "?")
     polars = entry.get("polars") or []
@@ -132,7 +150,9 @@ def load_windio_turbine(path: str | Path, name: str | None = None,
         mass = np.asarray(inertia["mass"], float)
     blade = Blade(span=span, chord=chord, twist=np.deg2rad(np.interp(grid, twist_grid, twist_deg)),
                   airfoil_span=np.asarray(airfoil_span), airfoils=tuple(airfoils),
-                  mass_span=mass_span, mass_density=mass)
+                  mass_span=mass_span, mass_density=mass,
+                  precurve=_axis_offset(data, f"{blade_key}.reference_axis.x", p, grid),
+                  presweep=_axis_offset(data, f"{blade_key}.reference_axis.y", p, grid))
 
     tower_z = _curve(data, "components.tower.reference_axis.z", p)[1]
     rotor = Rotor(

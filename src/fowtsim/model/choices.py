@@ -26,3 +26,7 @@ WIND_SIGNALS = ("hub", "rotor_average")
 # the paper's strategies (fowtsim.control.strategies.STRATEGIES), ROSCO, a user's class
 PAPER_STRATEGIES = ("baseline", "const_kbeta", "modified", "conventional", "detuned")
 CONTROL_STRATEGIES = (*PAPER_STRATEGIES, "rosco", "python")
+# the blade: straight along the coned pitch axis (the paper), or with precurve and presweep (fowtsim.aero.rotor)
+BLADE_GEOMETRIES = ("straight", "curved")
+# the rotor's induction: quasi-steady BEMT (the paper), or Øye's dynamic inflow (fowtsim.aero.dynamic_inflow)
+INFLOW_MODELS = ("quasi-steady", "dynamic")

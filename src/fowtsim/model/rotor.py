@@ -94,6 +94,12 @@ class Blade:
     mass_span, mass_density : array
         Structural mass per unit length [kg/m] along the span [m], used for the rotor
         inertia; empty when the source gives no blade mass.
+    precurve, presweep : array
+        Offsets of the blade's reference line from the straight pitch axis at ``span``
+        [m], empty for a straight blade. ``precurve`` is out of the coned rotor plane,
+        positive downwind (AeroDyn's ``BlCrvAC``, windIO's reference axis x; the IEA
+        15 MW bends 4 m upwind at the tip); ``presweep`` is in the plane, positive
+        against the direction of rotation (AeroDyn's ``BlSwpAC``, windIO's y).
     """
 
     span: np.ndarray
@@ -103,9 +109,11 @@ class Blade:
     airfoils: tuple[Airfoil, ...]
     mass_span: np.ndarray = field(default_factory=lambda: np.zeros(0))
     mass_density: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    precurve: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    presweep: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     def __post_init__(self) -> None:
-        for key in ("span", "chord", "twist", "airfoil_span", "mass_span", "mass_density"):
+        for key in ("span", "chord", "twist", "airfoil_span", "mass_span", "mass_density", "precurve", "presweep"):
             object.__setattr__(self, key, _as_1d(key, getattr(self, key), "blade"))
         if self.span.size < 2 or np.any(np.diff(self.span) <= 0):
             raise ModelError("blade: span stations must be at least 2 and strictly increasing")
@@ -119,6 +127,15 @@ class Blade:
             raise ModelError("blade: airfoil_span must be non-decreasing")
         if self.mass_span.size != self.mass_density.size:
             raise ModelError("blade: mass_span and mass_density differ in length")
+        for key in ("precurve", "presweep"):
+            if getattr(self, key).size not in (0, self.span.size):
+                raise ModelError(f"blade: {key} must have one value per span station ({self.span.size}) "
+                                 f"or none, got {getattr(self, key).size}")
+
+    @property
+    def is_curved(self) -> bool:
+        """Whether the blade has a precurve or presweep."""
+        return bool(np.any(self.precurve != 0.0) or np.any(self.presweep != 0.0))
 
     @property
     def length(self) -> float:

@@ -19,6 +19,7 @@ import numpy as np
 import xarray as xr
 
 from fowtsim._numerics import njit
+from fowtsim.aero.dynamic_inflow import inflow_tau1
 from fowtsim.aero.rotor import RotorDisk
 from fowtsim.aero.steady import shaft_to_inertial
 from fowtsim.control.interface import Controller, Measurements, as_controller
@@ -26,7 +27,7 @@ from fowtsim.errors import SimulationError
 from fowtsim.model.turbine import Turbine
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.rotor import Drivetrain, check_wind_signal, record_rotor, rotor_aero_step, rotor_arrays
-from fowtsim.sim.state import C_WIND_OP, N_ROTOR_RECORD, ROTOR_CHANNELS, channel_variables
+from fowtsim.sim.state import C_WIND_OP, N_ROTOR_RECORD, ROTOR_CHANNELS, channel_variables, rotor_channels
 from fowtsim.wind.field import WindField
 
 @njit
@@ -45,7 +46,7 @@ def fixed_loop(n_steps, dt, omega0, drive, hub_signal_weight, rotor, controller,
         pitch, torque = current_commands(controller)
         hh, ra = rotor_aero_step(n * dt, omega, pitch, n > 0, rotor)
         signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
-        record_rotor(n, omega, pitch, torque, efficiency, gear, hub, hh, ra, 0.0, out)
+        record_rotor(n, omega, pitch, torque, efficiency, gear, hub, hh, ra, 0.0, inflow_tau1(rotor.inflow), out)
         if not np.isfinite(hub[3]) or not (omega > 0.0) or omega > 10.0:
             return n
         # the controller sees this step's measurements; its commands act from the next step
@@ -107,10 +108,12 @@ class FixedTurbine:
         if done < n_steps + 1:
             raise SimulationError(f"rotor run away or non-finite loads at t = {done * self.dt:.2f} s "
                                f"(rotor speed {out[done, 0]:.4f} rad/s)")
-        ds = xr.Dataset(channel_variables(ROTOR_CHANNELS, out), coords={"time": ("time", t, {"units": "s"})})
+        channels = rotor_channels(ROTOR_CHANNELS, self.disk.inflow.model == "dynamic")
+        ds = xr.Dataset(channel_variables(channels, out), coords={"time": ("time", t, {"units": "s"})})
         name = self.controller.name
         ds.attrs.update(turbine=self.turbine.name, strategy=name, wind_signal=self.wind_signal, dt=self.dt,
-                        n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth)
+                        n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth, inflow=self.disk.inflow.model,
+                        blade_geometry=self.disk.geometry)
         return ds
 
     def drivetrain(self) -> Drivetrain:
@@ -125,7 +128,7 @@ class FixedTurbine:
         for n in range(n_steps + 1):
             t = n * self.dt
             hh, ra = rotor_aero_step(t, omega, pitch, n > 0, rotor)
-            record_rotor(n, omega, pitch, torque, eff, gear, hub, hh, ra, 0.0, out)
+            record_rotor(n, omega, pitch, torque, eff, gear, hub, hh, ra, 0.0, inflow_tau1(rotor.inflow), out)
             if not np.isfinite(hub[3]) or not omega > 0.0 or omega > 10.0:
                 return n
             signal = hub_weight * hh + (1.0 - hub_weight) * ra

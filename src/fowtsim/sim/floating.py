@@ -34,6 +34,7 @@ import numpy as np
 import xarray as xr
 
 from fowtsim._numerics import njit
+from fowtsim.aero.dynamic_inflow import inflow_tau1
 from fowtsim.aero.rotor import RotorDisk
 from fowtsim.aero.steady import shaft_to_inertial
 from fowtsim.control import controller as ck
@@ -52,7 +53,7 @@ from fowtsim.sim.rotor import (Drivetrain, body_sector_points, check_wind_signal
                                rotor_arrays, rotor_platform_loads, rotor_pose)
 from fowtsim.sim.state import C_WIND_OP, FLOATING_ROTOR_CHANNELS as ROTOR_CHANNELS
 from fowtsim.sim.state import N_ROTOR_RECORD, N_TURBINE_STATE as N_STATE, OMEGA, PLATFORM_CHANNELS, ROTOR_LOAD_CHANNELS
-from fowtsim.sim.state import channel_variables
+from fowtsim.sim.state import channel_variables, rotor_channels
 from fowtsim.wind.field import WindField
 
 MAX_ROTOR_SPEED = 10.0  # rad/s: beyond this the rotor has run away
@@ -112,7 +113,7 @@ def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, 
     step_loads(t_next, n + 1, work.y_pred, platform, state.vel_hist, counters[1], rotor_force, work.held)
     work.rates[0] = (hub[3] - gear * torque) / inertia  # Eq. (9), the commands held over the step
     ok = correct_step(n, dt, state, platform, work)
-    _record(n + 1, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec)
+    _record(n + 1, y, pitch, torque, efficiency, gear, rotor, hh, ra, xdot, rec)
     for i in range(tension.size):
         rec.tension[n + 1, i] = tension[i]
     status = platform_status(y, ok)
@@ -122,10 +123,11 @@ def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, 
 
 
 @njit
-def _record(k, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec):
+def _record(k, y, pitch, torque, efficiency, gear, rotor, hh, ra, xdot, rec):
     for i in range(N_STATE):
         rec.y[k, i] = y[i]
-    record_rotor(k, y[OMEGA], pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec.rotor)
+    record_rotor(k, y[OMEGA], pitch, torque, efficiency, gear, rotor.work.hub, hh, ra, xdot, inflow_tau1(rotor.inflow),
+                 rec.rotor)
 
 
 @njit
@@ -167,7 +169,7 @@ def floating_initial(state, pitch, torque, forcing, platform, rotor, drive, rec,
     hub = rotor.work.hub
     _derivative(y, force, platform.inv_mass, f0)
     f0[OMEGA] = (hub[3] - gear * torque) / inertia
-    _record(0, y, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec)
+    _record(0, y, pitch, torque, efficiency, gear, rotor, hh, ra, xdot, rec)
     for i in range(tension.size):
         rec.tension[0, i] = tension[i]
     return ok, hh, ra, xdot
@@ -311,6 +313,7 @@ class FloatingTurbine:
         meta = dict(meta or {})
         meta.update(turbine=self.turbine.name, strategy=self.controller.name, wind_signal=self.wind_signal,
                     thrust_ramp=self.thrust_ramp, n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth,
+                    inflow=self.disk.inflow.model, blade_geometry=self.disk.geometry,
                     platform=model.platform.name, waves=model.waves.description, dt=model.dt,
                     drag_model=model.drag_model, mooring_model=model.mooring_model)
         return run, meta
@@ -391,7 +394,8 @@ class FloatingTurbine:
 
     def _dataset(self, rec: Records, n_done: int, meta: dict) -> xr.Dataset:
         ds = platform_dataset(self.platform, rec.y[:, :12], rec.tension, n_done, meta)
-        return ds.assign(channel_variables(ROTOR_CHANNELS, rec.rotor, n_done + 1))
+        channels = rotor_channels(ROTOR_CHANNELS, self.disk.inflow.model == "dynamic")
+        return ds.assign(channel_variables(channels, rec.rotor, n_done + 1))
 
 
 class _Run(NamedTuple):
@@ -429,7 +433,7 @@ def imposed_motion_loop(n_steps, dt, q_series, v_series, omega0, rotor, drive, c
             y[6 + i] = v_series[n, i]
         y[OMEGA] = omega
         hh, ra, xdot = floating_rotor(n * dt, y, pitch, torque, 1.0, n > 0, rotor, gear, rotor_force)
-        record_rotor(n, omega, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec_rotor)
+        record_rotor(n, omega, pitch, torque, efficiency, gear, hub, hh, ra, xdot, inflow_tau1(rotor.inflow), rec_rotor)
         for i in range(6):
             rec_force[n, i] = rotor_force[i]
         if not np.isfinite(hub[3]) or not (0.0 < omega < MAX_ROTOR_SPEED):
@@ -510,7 +514,7 @@ def imposed_motion(turbine: Turbine, disk: RotorDisk, wind: WindField, controlle
         raise SimulationError(f"rotor run away or non-finite loads at t = {done * dt:.2f} s under imposed motion")
     t = np.arange(n_steps + 1) * dt
     data = channel_variables(PLATFORM_CHANNELS, np.hstack([q, v]), prefix="imposed ")
-    data.update(channel_variables(ROTOR_CHANNELS, rec_rotor))
+    data.update(channel_variables(rotor_channels(ROTOR_CHANNELS, disk.inflow.model == "dynamic"), rec_rotor))
     data.update(channel_variables(ROTOR_LOAD_CHANNELS, rec_force))
     ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})})
     name = controller.name

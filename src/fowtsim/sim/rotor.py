@@ -21,9 +21,10 @@ import numpy as np
 from fowtsim._numerics import njit, rotation_xyz
 from fowtsim._numerics.wrench import add_force
 from fowtsim.errors import ModelError
+from fowtsim.aero.dynamic_inflow import InflowState
 from fowtsim.aero.rotor import BemtMemory, BemtState, DiskArrays, RotorDisk, disk_loads_kernel
-from fowtsim.sim.state import (C_AERO_TORQUE, C_HH, C_OMEGA, C_PITCH, C_POWER, C_RA, C_REL, C_THRUST, C_TORQUE,
-                               C_XDOT)
+from fowtsim.sim.state import (C_AERO_TORQUE, C_HH, C_OMEGA, C_PITCH, C_POWER, C_RA, C_REL, C_TAU1, C_THRUST,
+                               C_TORQUE, C_XDOT)
 from fowtsim.wind.field import SampleWork, WindField, WindGrid, sample_field, sample_work
 from fowtsim.model.choices import WIND_SIGNALS
 
@@ -67,6 +68,7 @@ class RotorArrays(NamedTuple):
     wind: WindGrid
     disk: DiskArrays
     memory: BemtMemory
+    inflow: InflowState
     geometry: RotorGeometry
     kinematics: RotorKinematics
     work: RotorWork
@@ -91,7 +93,8 @@ def rotor_arrays(disk: RotorDisk, wind: WindField, shaft_body: np.ndarray, apex_
                                  np.empty((3, 3)))
     work = RotorWork(np.empty((n_pts, 3)), sample_work(n_pts), np.empty((1, 3)), sample_work(1),
                      np.empty((disk.n_radial, disk.n_azimuth, 3)), np.zeros(6))
-    return RotorArrays(wind.grid(), disk.arrays(), BemtState.empty(disk).memory(), geometry, kinematics, work)
+    return RotorArrays(wind.grid(), disk.arrays(), BemtState.empty(disk).memory(), disk.inflow_state(), geometry,
+                       kinematics, work)
 
 
 def check_wind_signal(signal: str) -> None:
@@ -126,13 +129,14 @@ def rotor_aero_step(t, omega, pitch, warm, rotor):
             for k in range(3):
                 wind_shaft[i, j, k] = rot[0, k] * wx + rot[1, k] * wy + rot[2, k] * wz
             p += 1
-    disk_loads_kernel(wind_shaft, omega, pitch, rotor.disk, rotor.memory, warm, work.hub)
+    disk_loads_kernel(t, wind_shaft, omega, pitch, rotor.disk, rotor.memory, rotor.inflow, warm, work.hub)
     return work.hub_wind[0, 0], ra
 
 
 @njit
-def record_rotor(k, omega, pitch, torque, efficiency, gear, hub, hh, ra, xdot, rec):
-    """Row k of the rotor record (:data:`fowtsim.sim.state.ROTOR_CHANNELS` columns, SI)."""
+def record_rotor(k, omega, pitch, torque, efficiency, gear, hub, hh, ra, xdot, tau1, rec):
+    """Row k of the rotor record (:data:`fowtsim.sim.state.ROTOR_CHANNELS` columns, SI);
+    ``tau1`` the dynamic inflow's time constant (NaN when quasi-steady)."""
     rec[k, C_OMEGA] = omega
     rec[k, C_PITCH] = pitch
     rec[k, C_TORQUE] = torque
@@ -143,6 +147,7 @@ def record_rotor(k, omega, pitch, torque, efficiency, gear, hub, hh, ra, xdot, r
     rec[k, C_RA] = ra
     rec[k, C_XDOT] = xdot
     rec[k, C_REL] = hh - xdot
+    rec[k, C_TAU1] = tau1
 
 
 @njit

@@ -57,8 +57,8 @@ def fairlead_channels(n_lines: int) -> tuple[Channel, ...]:
 
 # columns of the rotor record (both turbine loops fill the same layout)
 (C_OMEGA, C_PITCH, C_TORQUE, C_POWER, C_THRUST, C_AERO_TORQUE, C_HH, C_RA, C_WIND_OP, C_XDOT,
- C_REL) = range(11)
-N_ROTOR_RECORD = 11
+ C_REL, C_TAU1) = range(12)
+N_ROTOR_RECORD = 12
 ROTOR_CHANNELS = (
     Channel("RotSpeed", "rpm", "rotor speed", C_OMEGA, 30.0 / np.pi),
     Channel("BldPitch1", "deg", "blade pitch", C_PITCH, _DEG),
@@ -75,6 +75,17 @@ FLOATING_ROTOR_CHANNELS = ROTOR_CHANNELS + (
     Channel("HubTVxi", "m/s", "hub fore-aft velocity (Eq. 23)", C_XDOT),
     Channel("RelWindX", "m/s", "relative wind at the hub, HHwind minus hub fore-aft velocity", C_REL),
 )
+# recorded only when the rotor's inflow is dynamic
+DYNAMIC_INFLOW_CHANNELS = (
+    Channel("DBEMTau1", "s", "dynamic inflow time constant tau1 (AeroDyn's DBEMTau1)", C_TAU1),
+)
+
+
+def rotor_channels(channels: tuple[Channel, ...], dynamic_inflow: bool) -> tuple[Channel, ...]:
+    """``channels`` and, for a rotor with dynamic inflow, its channels."""
+    return channels + DYNAMIC_INFLOW_CHANNELS if dynamic_inflow else channels
+
+
 ROTOR_LOAD_CHANNELS = tuple(
     Channel(name, "kN" if k < 3 else "kN m", "rotor load on the platform reference point, inertial axes", k, 1e-3)
     for k, name in enumerate(("RotFxi", "RotFyi", "RotFzi", "RotMxi", "RotMyi", "RotMzi")))
