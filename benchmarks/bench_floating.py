@@ -4,7 +4,10 @@ VolturnUS-S, Table 4 case 3 (DLC 1.6: IEC class B turbulence at 12 m/s, JONSWAP 
 Tp 13.1 s), one hour at dt = Tp / 200 = 0.0655 s, 50 x 36 sectors, Morison drag on the
 members, quasi-static lines, the modified controller on RAwind. Prints a JSON line last
 with ``real_time_factor`` and ``loop_s`` (the compiled time loop), ``setup_s`` (schedule,
-wind field, waves and hydrodynamics packing) and ``peak_memory_gb``.
+wind field, waves and hydrodynamics packing) and ``peak_memory_gb``; with
+``--dynamic-inflow`` the same hour also runs with the rotor's dynamic inflow (issue 12)
+and the line adds ``real_time_factor_dynamic_inflow`` and ``dynamic_inflow_cost`` (the
+loop's time with it over the time without, minus 1).
 """
 
 from __future__ import annotations
@@ -12,10 +15,12 @@ from __future__ import annotations
 import json
 import os
 import resource
+import sys
 import time
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
+from fowtsim.aero.dynamic_inflow import DynamicInflow  # noqa: E402
 from fowtsim.cases.control_study import control_schedule  # noqa: E402
 from fowtsim.control.strategies import PaperController, strategy  # noqa: E402
 from fowtsim.io.platforms import load_platform  # noqa: E402
@@ -41,9 +46,9 @@ def main() -> dict:
     setup_s = time.perf_counter() - t0
     op = schedule.operating_point(12.0)
 
-    def simulate(model):
+    def simulate(model, rotor_disk=disk):
         controller = PaperController(turbine, cs, strategy("modified"), dt)
-        sim = FloatingTurbine(turbine, model, disk, field, controller, "rotor_average", thrust_ramp=60.0)
+        sim = FloatingTurbine(turbine, model, rotor_disk, field, controller, "rotor_average", thrust_ramp=60.0)
         q0 = sim.steady_pose(op.rotor_speed, op.pitch, op.generator_torque, iterations=0)
         t1 = time.perf_counter()
         ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q0)
@@ -58,6 +63,13 @@ def main() -> dict:
               "steps": steps, "sectors": disk.n_radial * disk.n_azimuth, "wave_components": int(waves.omega.size),
               "drag_strips": int(model.strips.n_strips),
               "pitch_std_deg": float(ds.PtfmPitch.sel(time=slice(300, None)).std())}
+    if "--dynamic-inflow" in sys.argv:
+        dynamic = disk.with_inflow(DynamicInflow("dynamic"))
+        simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt), dynamic)
+        loop_di, ds_di = simulate(model, dynamic)
+        result.update(real_time_factor_dynamic_inflow=duration / loop_di, loop_s_dynamic_inflow=loop_di,
+                      dynamic_inflow_cost=loop_di / loop_s - 1.0,
+                      pitch_std_deg_dynamic_inflow=float(ds_di.PtfmPitch.sel(time=slice(300, None)).std()))
     print(f"1 h coupled, dt {dt:.4f} s ({steps} steps), {disk.n_radial} x {disk.n_azimuth} disk, "
           f"{result['wave_components']} wave components, {result['drag_strips']} strips: loop {loop_s:.1f} s "
           f"({result['us_per_step']:.0f} us/step, {result['real_time_factor']:.0f}x real time), "

@@ -75,8 +75,10 @@ def _pitch_history(inflow, iea15, pitch_of_t, n_steps):
     for n in range(n_steps + 1):
         rotor_aero_step(n * DT, OMEGA, pitch_of_t(n * DT), n > 0, rotor)
         thrust[n] = rotor.work.hub[0]
-        sectors = rotor.inflow.sectors if inflow.model == "dynamic" else rotor.memory.sectors
-        induced[n] = sectors[:, :, bemt.OUT_U]
+        if inflow.model == "dynamic":  # the filter's newest axial induced velocity
+            induced[n] = rotor.inflow.w[1 - int(rotor.inflow.clock[1]), :, :, 0]
+        else:
+            induced[n] = rotor.memory.sectors[:, :, bemt.OUT_U]
     return thrust, induced, rotor
 
 
@@ -143,11 +145,12 @@ def test_zero_time_constant_is_the_quasi_steady_rotor(iea15):
 
 def test_tau1_follows_the_disk_induction_and_inflow(iea15):
     """DBEMT_Mod 2: tau1 = 1.1 R / (U0 (1 - 1.3 a_bar)) from the sectors' quasi-steady
-    solution, R the largest distance of a station from the shaft axis."""
+    solution, R the largest distance of a station from the shaft axis; a step uses the
+    tau1 of its start."""
     disk, rotor = _rotor(DynamicInflow("dynamic"), iea15)
     rotor_aero_step(0.0, OMEGA, 0.0, False, rotor)
     a_bar = float(np.mean(rotor.memory.sectors[:, :, bemt.OUT_A]))
-    u0 = float(np.mean(rotor.inflow.inflow[:, :, 0]))
+    u0 = float(np.mean(np.sum(rotor.work.wind_shaft * disk.e_n, axis=2)))  # inflow normal to the disk
     r = float(np.max(disk.axis_distance))
     assert 0.2 < a_bar < 0.4
     assert u0 == pytest.approx(WIND * math.cos(iea15.rotor.shaft_tilt) * math.cos(iea15.rotor.cone_angle), rel=0.01)

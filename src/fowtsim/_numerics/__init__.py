@@ -6,6 +6,6 @@ This is the only package that imports numba directly; kernels elsewhere import
 
 from fowtsim._numerics.jit import dispatch_on_first, njit
 from fowtsim._numerics.rotations import rotation_xyz
-from fowtsim._numerics.tables import uniform_lookup, uniform_grid
+from fowtsim._numerics.tables import uniform_grid, uniform_lookup, uniform_lookup_pair
 
-__all__ = ["dispatch_on_first", "njit", "rotation_xyz", "uniform_lookup", "uniform_grid"]
+__all__ = ["dispatch_on_first", "njit", "rotation_xyz", "uniform_lookup", "uniform_lookup_pair", "uniform_grid"]

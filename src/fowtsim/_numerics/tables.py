@@ -36,3 +36,22 @@ def uniform_lookup(table: np.ndarray, row: int, x0: float, inv_dx: float, x: flo
     # k >= 0 here: an unsigned index keeps numba's negative-index wraparound out of the hot loop
     k0 = np.uint64(k)
     return table[row, k0] * (1.0 - w) + table[row, k0 + np.uint64(1)] * w
+
+
+@njit
+def uniform_lookup_pair(table_a: np.ndarray, table_b: np.ndarray, row: int, x0: float, inv_dx: float,
+                        x: float) -> tuple[float, float]:
+    """:func:`uniform_lookup` in two tables on the same grid (lift and drag): the index
+    and weight are found once. The same arithmetic, so the same values."""
+    n = table_a.shape[1]
+    s = (x - x0) * inv_dx
+    if s <= 0.0:
+        return table_a[row, 0], table_b[row, 0]
+    k = int(s)
+    if k >= n - 1:
+        return table_a[row, n - 1], table_b[row, n - 1]
+    w = s - k
+    k0 = np.uint64(k)
+    k1 = k0 + np.uint64(1)
+    return (table_a[row, k0] * (1.0 - w) + table_a[row, k1] * w,
+            table_b[row, k0] * (1.0 - w) + table_b[row, k1] * w)

@@ -44,7 +44,7 @@ import math
 
 import numpy as np
 
-from fowtsim._numerics import njit, uniform_lookup
+from fowtsim._numerics import njit, uniform_lookup_pair
 
 PHI_TOL = 1e-10
 SECANT_STEP_TOL = 1e-6
@@ -150,8 +150,7 @@ def _evaluate_sc(phi, sphi, cphi, vx, vy, theta, sigma_p, c_tip, c_hub, polars):
         alpha -= 2.0 * math.pi
     elif alpha < -math.pi:
         alpha += 2.0 * math.pi
-    cl = uniform_lookup(polars.cl, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
-    cd = uniform_lookup(polars.cd, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
+    cl, cd = uniform_lookup_pair(polars.cl, polars.cd, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
     cn = cl * cphi + cd * sphi
     ct = cl * sphi - cd * cphi
     F = _loss_factor(c_tip, c_hub, abs(sphi))
@@ -222,24 +221,26 @@ def _store(out, phi, sphi, cphi, vx, vy, evaluated):
     out[OUT_V] = v
 
 
-@njit
-def sector_at_induction(vx, vy, u, v, theta, polars, out):
-    """The sector's solution when its induced velocities are given (u axial, v
+@njit(inline="always")
+def sector_at_induction(vx, vy, u, v, theta, polars, qs, out):
+    """The sector's solution ``out`` when its induced velocities are given (u axial, v
     tangential, as the dynamic inflow sets them) instead of solved for: inflow angle
     phi = atan2(V_x - u, V_y + v) (Eq. 3 with a = u / V_x, a' = v / V_y), Eqs. (4), (7),
-    (8). ``out`` holds the quasi-steady solution on entry (its loss factor is kept)."""
+    (8). ``qs`` is the quasi-steady solution of the sector. Writes phi, alpha, W, Cn
+    and Ct (what the loads read; the induced velocities are the filter's)."""
     ux = vx - u
     uy = vy + v
     w = math.sqrt(ux * ux + uy * uy)
     if w > 0.0:
-        sphi, cphi = ux / w, uy / w
+        inv_w = 1.0 / w
+        sphi, cphi = ux * inv_w, uy * inv_w
     else:
         sphi, cphi = 0.0, 1.0
     # the filtered angle is near the quasi-steady one: a rotation of it, without atan2
-    sd = sphi * out[OUT_COS] - cphi * out[OUT_SIN]
-    cd = cphi * out[OUT_COS] + sphi * out[OUT_SIN]
+    sd = sphi * qs[OUT_COS] - cphi * qs[OUT_SIN]
+    cd = cphi * qs[OUT_COS] + sphi * qs[OUT_SIN]
     if cd > 0.0 and abs(sd) <= _SMALL_STEP:
-        phi = out[OUT_PHI] + _asin_small(sd)
+        phi = qs[OUT_PHI] + _asin_small(sd)
     else:
         phi = math.atan2(ux, uy)
     alpha = phi - theta
@@ -247,19 +248,12 @@ def sector_at_induction(vx, vy, u, v, theta, polars, out):
         alpha -= 2.0 * math.pi
     elif alpha < -math.pi:
         alpha += 2.0 * math.pi
-    cl = uniform_lookup(polars.cl, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
-    cd_ = uniform_lookup(polars.cd, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
+    cl, cd_ = uniform_lookup_pair(polars.cl, polars.cd, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
     out[OUT_PHI] = phi
-    out[OUT_SIN] = sphi
-    out[OUT_COS] = cphi
     out[OUT_ALPHA] = alpha
-    out[OUT_A] = u / vx if vx != 0.0 else 0.0
-    out[OUT_AP] = v / vy if vy != 0.0 else 0.0
     out[OUT_W] = w
     out[OUT_CN] = cl * cphi + cd_ * sphi
     out[OUT_CT] = cl * sphi - cd_ * cphi
-    out[OUT_U] = u
-    out[OUT_V] = v
 
 
 @njit

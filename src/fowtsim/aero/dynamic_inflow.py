@@ -30,9 +30,8 @@ With x = w_int - k w_qs the first filter needs no derivative of its input:
     tau1 dx/dt = (1 - k) w_qs - x,      tau2 dw/dt = x + k w_qs - w.
 
 Integration over a step h: exact for an input linear in time between its values at the
-two ends of the step and for time constants frozen at the mean of their values there
-(AeroDyn's finite-difference form is the same solution with tau1 from the step's
-start). This holds for any h / tau, so tau -> 0 gives the quasi-steady solution
+two ends of the step and for tau1 frozen at its value at the step's start (AeroDyn's
+finite-difference form, Eqs. 1.21 and 1.25 of its DBEMT theory: the same solution). This holds for any h / tau, so tau -> 0 gives the quasi-steady solution
 exactly, and the only error is the input's curvature within a step: relative
 (omega h)^2 / 12, 4e-6 at the wave frequency for h = 0.025 s. The state starts at the
 steady solution (w = w_qs, x = (1 - k) w_qs).
@@ -109,7 +108,7 @@ class DynamicInflow:
         return InflowState(self.mode, float(self.k), float(self.tau1 or 0.0),
                            0.39 - 0.26 * (axis_distance / r_disk) ** 2, r_disk,
                            np.zeros(shape), np.zeros(shape), np.zeros(shape),
-                           np.zeros(sectors + (2,)), np.zeros(sectors + (bemt.N_OUT,)), clock)
+                           np.zeros(sectors + (bemt.N_OUT,)), clock)
 
 
 class InflowState(NamedTuple):
@@ -123,8 +122,7 @@ class InflowState(NamedTuple):
     x: np.ndarray           # (2, N_r, N_theta, 2) reduced first-filter state by slot, axial and tangential [m/s]
     w: np.ndarray           # (2, N_r, N_theta, 2) filtered induced velocities by slot [m/s]
     w_qs: np.ndarray        # (2, N_r, N_theta, 2) quasi-steady induced velocities by slot [m/s]
-    inflow: np.ndarray      # (N_r, N_theta, 2) V_x, V_y of the current solve [m/s]
-    sectors: np.ndarray     # (N_r, N_theta, N_OUT) sector solutions at the filtered induction
+    sectors: np.ndarray     # (N_r, N_theta, N_OUT) phi, alpha, W, Cn, Ct at the filtered induction (the rest unset)
     clock: np.ndarray       # (6,) ready, committed slot, t committed, t now, tau1 committed, tau1 now
 
 
@@ -135,92 +133,109 @@ def inflow_tau1(state):
 
 
 @njit
-def time_constant(state, qs_sectors):
-    """tau1 [s] of the quasi-steady solution ``qs_sectors`` and the inflow in ``state``."""
+def tau1_of(state, a_bar, u0):
+    """tau1 [s] for the mean axial induction ``a_bar`` and normal inflow ``u0`` [m/s] of
+    the disk's sectors (the constant one for DBEMT_Mod 1)."""
     if state.mode == MODE_TAU_CONSTANT:
         return state.tau1_const
-    n_r, n_t = qs_sectors.shape[0], qs_sectors.shape[1]
-    a_sum = 0.0
-    un_sum = 0.0
-    for i in range(n_r):
-        for j in range(n_t):
-            a_sum += qs_sectors[i, j, bemt.OUT_A]
-            un_sum += state.inflow[i, j, 0]
-    n = n_r * n_t
-    a_bar = min(a_sum / n, MAX_INDUCTION)
-    u0 = max(un_sum / n, MIN_NORMAL_SPEED)
-    return min(1.1 * state.r_disk / ((1.0 - 1.3 * a_bar) * u0), TAU1_MAX)
+    a = min(a_bar, MAX_INDUCTION)
+    return min(1.1 * state.r_disk / ((1.0 - 1.3 * a) * max(u0, MIN_NORMAL_SPEED)), TAU1_MAX)
 
 
 @njit(inline="always")
-def oye_step(x0, w0, u0, u1, h, tau1, tau2, k):
-    """(x, w) after a step h of the two filters from (x0, w0), the input going linearly
-    from u0 to u1 and tau1 > tau2 > 0 frozen (the exact solution)."""
-    g = (u1 - u0) / h
-    e1 = math.exp(-h / tau1)
-    e2 = math.exp(-h / tau2)
+def _oye_update(x0, w0, u0, u1, inv_h, h, tau1, tau2, e1, e2, k, cw_ratio):
+    """:func:`oye_step` with the step's constants given: 1 / h, e1 = exp(-h / tau1),
+    e2 = exp(-h / tau2) and cw_ratio = tau1 / (tau1 - tau2) (shared by a station)."""
+    g = (u1 - u0) * inv_h
     c = x0 - (1.0 - k) * (u0 - g * tau1)           # amplitude of the first filter's transient
     x1 = (1.0 - k) * (u1 - g * tau1) + c * e1
     f0 = u0 - (1.0 - k) * g * tau1                 # linear part of the second filter's input at 0
-    cw = c * tau1 / (tau1 - tau2)                  # its response to the first filter's transient
+    cw = c * cw_ratio                              # its response to the first filter's transient
     w1 = f0 + g * (h - tau2) + cw * e1 + (w0 - (f0 - g * tau2) - cw) * e2
     return x1, w1
 
 
 @njit
-def filter_induction(t, qs_sectors, state):
-    """Advance the filter to time t with the quasi-steady solution ``qs_sectors`` (and
-    the inflow ``state.inflow`` it was solved for) as the input at t; writes the
-    filtered induced velocities into the newest slot and returns that slot."""
+def oye_step(x0, w0, u0, u1, h, tau1, tau2, k):
+    """(x, w) after a step h of the two filters from (x0, w0), the input going linearly
+    from u0 to u1 and tau1 > tau2 > 0 frozen (the exact solution)."""
+    return _oye_update(x0, w0, u0, u1, 1.0 / h, h, tau1, tau2, math.exp(-h / tau1), math.exp(-h / tau2), k,
+                       tau1 / (tau1 - tau2))
+
+
+@njit
+def begin_step(t, state, restart):
+    """Start the evaluation at time t: a new step commits the previous evaluation as the
+    step's start. Returns (slot of the step's start, slot to write, h, tau1); h < 0
+    means the filter starts (``restart`` or never started): its state is set to the
+    steady solution."""
     clock = state.clock
-    n_r, n_t = qs_sectors.shape[0], qs_sectors.shape[1]
-    k = state.k
-    tau_new = time_constant(state, qs_sectors)
-    if clock[_K_READY] == 0.0:
-        for s in range(2):
-            for i in range(n_r):
-                for j in range(n_t):
-                    u = qs_sectors[i, j, bemt.OUT_U]
-                    v = qs_sectors[i, j, bemt.OUT_V]
-                    state.w_qs[s, i, j, 0] = u
-                    state.w_qs[s, i, j, 1] = v
-                    state.w[s, i, j, 0] = u
-                    state.w[s, i, j, 1] = v
-                    state.x[s, i, j, 0] = (1.0 - k) * u
-                    state.x[s, i, j, 1] = (1.0 - k) * v
-        clock[_K_READY] = 1.0
+    if restart or clock[_K_READY] == 0.0:
+        clock[_K_READY] = 0.0
         clock[_K_SLOT] = 0.0
         clock[_K_T_COMMITTED] = t
         clock[_K_T_NOW] = t
-        clock[_K_TAU_COMMITTED] = tau_new
-        clock[_K_TAU_NOW] = tau_new
-        return 1
+        return 0, 1, -1.0, 0.0
     if t > clock[_K_T_NOW]:
-        # a new step: the newest evaluation becomes the step's start
         clock[_K_SLOT] = 1.0 - clock[_K_SLOT]
         clock[_K_T_COMMITTED] = clock[_K_T_NOW]
         clock[_K_TAU_COMMITTED] = clock[_K_TAU_NOW]
+        clock[_K_T_NOW] = t
     old = int(clock[_K_SLOT])
-    new = 1 - old
-    h = t - clock[_K_T_COMMITTED]
-    clock[_K_T_NOW] = t
-    clock[_K_TAU_NOW] = tau_new
-    tau1 = 0.5 * (clock[_K_TAU_COMMITTED] + tau_new)
-    for i in range(n_r):
-        tau2 = state.tau2_ratio[i] * tau1
+    return old, 1 - old, t - clock[_K_T_COMMITTED], clock[_K_TAU_COMMITTED]
+
+
+@njit
+def filter_station(i, qs, state, old, new, h, tau1):
+    """Station i's sectors from the step's start (slot ``old``) to now (slot ``new``)
+    with their quasi-steady solution ``qs`` (N_theta, N_OUT) as the input now."""
+    k = state.k
+    x, w, w_qs = state.x, state.w, state.w_qs
+    n_t = qs.shape[0]
+    if h < 0.0 or (h > 0.0 and tau1 <= 0.0):
+        # the steady solution: the filter's start, or no lag at all
         for j in range(n_t):
             for c in range(2):
-                u1 = qs_sectors[i, j, bemt.OUT_U + c]
-                state.w_qs[new, i, j, c] = u1
-                if h <= 0.0:
-                    state.x[new, i, j, c] = state.x[old, i, j, c]
-                    state.w[new, i, j, c] = state.w[old, i, j, c]
-                elif tau2 <= 0.0:
-                    state.x[new, i, j, c] = (1.0 - k) * u1
-                    state.w[new, i, j, c] = u1
-                else:
-                    x1, w1 = oye_step(state.x[old, i, j, c], state.w[old, i, j, c], state.w_qs[old, i, j, c], u1,
-                                      h, tau1, tau2, k)
-                    state.x[new, i, j, c] = x1
-                    state.w[new, i, j, c] = w1
-    return new
+                u1 = qs[j, bemt.OUT_U + c]
+                for s in range(2):
+                    w_qs[s, i, j, c] = u1
+                    x[s, i, j, c] = (1.0 - k) * u1
+                    w[s, i, j, c] = u1
+        return
+    if h == 0.0:
+        # no time since the step's start: its state
+        for j in range(n_t):
+            for c in range(2):
+                w_qs[new, i, j, c] = qs[j, bemt.OUT_U + c]
+                x[new, i, j, c] = x[old, i, j, c]
+                w[new, i, j, c] = w[old, i, j, c]
+        return
+    tau2 = state.tau2_ratio[i] * tau1
+    inv_h = 1.0 / h
+    e1 = math.exp(-h / tau1)
+    e2 = math.exp(-h / tau2)
+    r = tau1 / (tau1 - tau2)
+    # the step is linear in (x0, w0, u0, u1): its coefficients, once for the station
+    ax, aw = _oye_update(1.0, 0.0, 0.0, 0.0, inv_h, h, tau1, tau2, e1, e2, k, r)
+    dw = _oye_update(0.0, 1.0, 0.0, 0.0, inv_h, h, tau1, tau2, e1, e2, k, r)[1]
+    bx, bw = _oye_update(0.0, 0.0, 1.0, 0.0, inv_h, h, tau1, tau2, e1, e2, k, r)
+    cx, cw = _oye_update(0.0, 0.0, 0.0, 1.0, inv_h, h, tau1, tau2, e1, e2, k, r)
+    for j in range(n_t):
+        for c in range(2):
+            u1 = qs[j, bemt.OUT_U + c]
+            x0, w0, u0 = x[old, i, j, c], w[old, i, j, c], w_qs[old, i, j, c]
+            w_qs[new, i, j, c] = u1
+            x[new, i, j, c] = ax * x0 + bx * u0 + cx * u1
+            w[new, i, j, c] = aw * x0 + dw * w0 + bw * u0 + cw * u1
+
+
+@njit
+def end_step(state, a_bar, u0):
+    """Finish the evaluation: tau1 of the quasi-steady solution now (the next step's
+    start uses it); the filter is running from here on."""
+    clock = state.clock
+    tau = tau1_of(state, a_bar, u0)
+    clock[_K_TAU_NOW] = tau
+    if clock[_K_READY] == 0.0:
+        clock[_K_TAU_COMMITTED] = tau
+        clock[_K_READY] = 1.0

@@ -37,7 +37,8 @@ import numpy as np
 from fowtsim._numerics import njit
 from fowtsim._numerics.wrench import add_force
 from fowtsim.aero import bemt
-from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY, DynamicInflow, InflowState, filter_induction
+from fowtsim.aero.dynamic_inflow import (MODE_QUASI_STEADY, DynamicInflow, InflowState, begin_step, end_step,
+                                         filter_station)
 from fowtsim.aero.polars import DEFAULT_ALPHA_STEP_DEG, PolarTable, StationPolars, tabulate_polars
 from fowtsim.model.choices import BLADE_GEOMETRIES
 from fowtsim.model.rotor import ModelError, Rotor
@@ -306,6 +307,7 @@ def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
     """
     phi_state, slope_state, sectors, work = memory
     n_r = disk.r.shape[0]
+    n_t = disk.e_t.shape[0]
     for k in range(6):
         hub[k] = 0.0
     n_eval = 0
@@ -313,31 +315,31 @@ def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
     vy = work[:, bemt.N_WORK + 1]
     scratch = work[:, : bemt.N_WORK]
     dynamic = inflow.mode != MODE_QUASI_STEADY
+    old, new, h, tau1 = 0, 1, 0.0, 0.0
+    if dynamic:
+        old, new, h, tau1 = begin_step(t, inflow, not warm)
+    a_sum = 0.0
+    u0_sum = 0.0
     for i in range(n_r):
         _station_inflow(i, wind, omega, disk, vx, vy)
         polars = StationPolars(disk.cl, disk.cd, i, disk.alpha0, disk.inv_dalpha)
-        n_eval += bemt.solve_station(vx, vy, disk.twist[i] + pitch, disk.sigma_p[i], disk.c_tip[i], disk.c_hub[i],
+        theta = disk.twist[i] + pitch
+        n_eval += bemt.solve_station(vx, vy, theta, disk.sigma_p[i], disk.c_tip[i], disk.c_hub[i],
                                      polars, phi_state[i], slope_state[i], warm, sectors[i], scratch)
-        if dynamic:
-            for j in range(vx.shape[0]):
-                inflow.inflow[i, j, 0] = vx[j]
-                inflow.inflow[i, j, 1] = vy[j]
-        else:
+        if not dynamic:
             _add_station_loads(i, disk, sectors, hub)
-    if dynamic:
-        if not warm:
-            inflow.clock[0] = 0.0
-        slot = filter_induction(t, sectors, inflow)
+            continue
+        # the filtered induction of this station, then its loads from it
+        filter_station(i, sectors[i], inflow, old, new, h, tau1)
         w_dyn, out = inflow.w, inflow.sectors
-        for i in range(n_r):
-            polars = StationPolars(disk.cl, disk.cd, i, disk.alpha0, disk.inv_dalpha)
-            theta = disk.twist[i] + pitch
-            for j in range(out.shape[1]):
-                for k in range(bemt.N_OUT):
-                    out[i, j, k] = sectors[i, j, k]
-                bemt.sector_at_induction(inflow.inflow[i, j, 0], inflow.inflow[i, j, 1], w_dyn[slot, i, j, 0],
-                                         w_dyn[slot, i, j, 1], theta, polars, out[i, j])
-            _add_station_loads(i, disk, out, hub)
+        for j in range(n_t):
+            a_sum += sectors[i, j, bemt.OUT_A]
+            u0_sum += vx[j]
+            bemt.sector_at_induction(vx[j], vy[j], w_dyn[new, i, j, 0], w_dyn[new, i, j, 1], theta, polars,
+                                     sectors[i, j], out[i, j])
+        _add_station_loads(i, disk, out, hub)
+    if dynamic:
+        end_step(inflow, a_sum / (n_r * n_t), u0_sum / (n_r * n_t))
     return n_eval
 
 
