@@ -17,6 +17,7 @@ import numpy as np
 
 from fowtsim.io.errors import InputFileError, require_file
 from fowtsim.model.rotor import Airfoil, Blade, Rotor
+from fowtsim.model.structure import PointMasses, TurbineStructure
 from fowtsim.model.turbine import Drivetrain, OperatingLimits, Turbine
 
 _KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\(\d+\))?$")
@@ -194,6 +195,74 @@ def read_discon_limits(path: str | Path) -> tuple[OperatingLimits, float]:
     return limits, efficiency
 
 
+def _tower_masses(ed: KeyValueFile) -> PointMasses:
+    tower = KeyValueFile(ed.path_of("TwrFile"), "ElastoDyn tower file")
+    n = tower.int("NTwInpSt")
+    rows = tower.table_after("AdjSSSt", n, 3, 2)  # section line, column names, units
+    base, top = ed.float("TowerBsHt"), ed.float("TowerHt")
+    z_nodes = base + rows[:, 0] * (top - base)
+    density = rows[:, 1] * tower.float("AdjTwMa", default=1.0)
+    # strips between nodes, mass at their centroid
+    z_mid = 0.5 * (z_nodes[1:] + z_nodes[:-1])
+    dm = 0.5 * (density[1:] + density[:-1]) * np.diff(z_nodes)
+    return PointMasses(dm, np.column_stack([np.zeros_like(z_mid), np.zeros_like(z_mid), z_mid]),
+                       np.zeros((dm.size, 3, 3)))
+
+
+def _blade_masses(rotor: Rotor) -> PointMasses:
+    """The blades' mass distribution, coned, three at 120 deg (azimuth 0 up)."""
+    blade = rotor.blade
+    if blade.mass_span.size < 2:
+        return PointMasses.empty()
+    s = blade.mass_span
+    seg = np.diff(s)
+    dm = 0.5 * (blade.mass_density[1:] + blade.mass_density[:-1]) * seg
+    radius = rotor.hub_radius + 0.5 * (s[1:] + s[:-1])
+    apex = np.array([rotor.apex_offset[0], 0.0, rotor.tower_top_height + rotor.apex_offset[1]])
+    # shaft frame: x_s downwind along the shaft, tilted nose-up by shaft_tilt
+    ct, st = np.cos(rotor.shaft_tilt), np.sin(rotor.shaft_tilt)
+    x_s, y_s, z_s = np.array([ct, 0.0, -st]), np.array([0.0, 1.0, 0.0]), np.array([st, 0.0, ct])
+    masses, points = [], []
+    for k in range(rotor.n_blades):
+        psi = 2 * np.pi * k / rotor.n_blades
+        radial = np.cos(psi) * z_s + np.sin(psi) * y_s
+        pts = (apex + np.outer(-radius * np.sin(rotor.cone_angle), x_s)
+               + np.outer(radius * np.cos(rotor.cone_angle), radial))
+        masses.append(dm)
+        points.append(pts)
+    m = np.concatenate(masses)
+    return PointMasses(m, np.vstack(points), np.zeros((m.size, 3, 3)))
+
+
+def read_elastodyn_structure(ed: KeyValueFile, turbine_or_rotor, drivetrain: Drivetrain | None = None
+                             ) -> TurbineStructure:
+    """The rigid tower, yaw bearing, nacelle, hub and blades of an ElastoDyn file, for
+    the rotor (or turbine) read from the same deck."""
+    rotor = getattr(turbine_or_rotor, "rotor", turbine_or_rotor)
+    drivetrain = drivetrain or getattr(turbine_or_rotor, "drivetrain", None)
+    tower_top = ed.float("TowerHt")
+    apex = np.array([rotor.apex_offset[0], 0.0, tower_top + rotor.apex_offset[1]])
+    yaw_bearing = PointMasses(np.array([ed.float("YawBrMass")]), np.array([[0.0, 0.0, tower_top]]),
+                              np.zeros((1, 3, 3)))
+    nac_cm = np.array([ed.float("NacCMxn"), ed.float("NacCMyn"), tower_top + ed.float("NacCMzn")])
+    nac_mass = ed.float("NacMass")
+    # NacYIner is about the yaw (tower) axis; about the nacelle CM it is smaller.
+    nac_izz = ed.float("NacYIner") - nac_mass * (nac_cm[0] ** 2 + nac_cm[1] ** 2)
+    nacelle = PointMasses(np.array([nac_mass]), nac_cm[None, :], np.diag([0.0, 0.0, max(nac_izz, 0.0)])[None])
+    hub_axis = np.array([np.cos(rotor.shaft_tilt), 0.0, -np.sin(rotor.shaft_tilt)])
+    hub = PointMasses(np.array([ed.float("HubMass")]), (apex + ed.float("HubCM") * hub_axis)[None, :],
+                      (ed.float("HubIner") * np.outer(hub_axis, hub_axis))[None])
+    blades = _blade_masses(rotor)
+    # angular momentum of the turning parts per rotor speed: blades and hub about the
+    # shaft, the generator's own inertia turning at gear x rotor speed
+    r_axis = np.linalg.norm(np.cross(blades.position - apex, hub_axis), axis=1) if blades.mass.size else np.zeros(0)
+    gear = drivetrain.gearbox_ratio if drivetrain is not None else 1.0
+    spin = float(np.sum(blades.mass * r_axis**2)) + ed.float("HubIner") + ed.float("GenIner") * gear
+    imu = np.array([ed.float("NcIMUxn"), ed.float("NcIMUyn"), tower_top + ed.float("NcIMUzn")])
+    return TurbineStructure(ed.float("TowerBsHt"), tower_top, _tower_masses(ed), yaw_bearing, nacelle,
+                            hub + blades, spin, imu, source=f"ElastoDyn {ed.path.name}")
+
+
 def load_openfast_turbine(fst_path: str | Path, name: str | None = None) -> Turbine:
     """Build a :class:`Turbine` from an OpenFAST deck (``.fst`` and the files it names).
 
@@ -257,4 +326,4 @@ def load_openfast_turbine(fst_path: str | Path, name: str | None = None) -> Turb
         hub_mass=ed.float("HubMass"),
     )
     return Turbine(name=name or fst.path.stem, rotor=rotor, drivetrain=drivetrain,
-                   limits=limits, source=fst.path)
+                   limits=limits, source=fst.path, structure=read_elastodyn_structure(ed, rotor, drivetrain))

@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from fowtsim.model.rotor import ModelError, Rotor
+from fowtsim.model.structure import TurbineStructure
 
 
 @dataclass(frozen=True)
@@ -91,6 +92,7 @@ class Turbine:
     drivetrain: Drivetrain
     limits: OperatingLimits
     source: Path | None = None
+    structure: TurbineStructure | None = None  # tower, nacelle, rotor masses (for the structural loads)
 
     @property
     def blade_inertia(self) -> float:

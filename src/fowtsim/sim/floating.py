@@ -53,7 +53,8 @@ from fowtsim.sim.rotor import (Drivetrain, body_sector_points, check_wind_signal
                                rotor_arrays, rotor_platform_loads, rotor_pose)
 from fowtsim.sim.state import C_WIND_OP, FLOATING_ROTOR_CHANNELS as ROTOR_CHANNELS
 from fowtsim.sim.state import N_ROTOR_RECORD, N_TURBINE_STATE as N_STATE, OMEGA, PLATFORM_CHANNELS, ROTOR_LOAD_CHANNELS
-from fowtsim.sim.state import channel_variables, rotor_channels
+from fowtsim.sim.state import PLATFORM_ACCELERATION_CHANNELS, channel_variables, rotor_channels
+from fowtsim.sim.structure import body_accelerations, structural_channels
 from fowtsim.wind.field import WindField
 
 MAX_ROTOR_SPEED = 10.0  # rad/s: beyond this the rotor has run away
@@ -76,6 +77,7 @@ class Records(NamedTuple):
     y: np.ndarray        # (n_steps + 1, N_STATE) state
     rotor: np.ndarray    # (n_steps + 1, N_ROTOR_RECORD) rotor record (fowtsim.sim.state.ROTOR_CHANNELS), SI
     tension: np.ndarray  # (n_steps + 1, n_lines) fairlead tensions [N]
+    acc: np.ndarray      # (n_steps + 1, 6) platform accelerations (the derivative at the corrected state)
 
 
 @njit(inline="always")  # called with the whole RotorArrays: a call level more cost 15 % of a step
@@ -116,6 +118,8 @@ def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, 
     _record(n + 1, y, pitch, torque, efficiency, gear, rotor, hh, ra, xdot, rec)
     for i in range(tension.size):
         rec.tension[n + 1, i] = tension[i]
+    for i in range(6):
+        rec.acc[n + 1, i] = state.f_hist[0, 6 + i]
     status = platform_status(y, ok)
     if status == 0 and (not np.isfinite(hub[3]) or not (0.0 < y[OMEGA] < MAX_ROTOR_SPEED)):
         status = 3
@@ -172,6 +176,8 @@ def floating_initial(state, pitch, torque, forcing, platform, rotor, drive, rec,
     _record(0, y, pitch, torque, efficiency, gear, rotor, hh, ra, xdot, rec)
     for i in range(tension.size):
         rec.tension[0, i] = tension[i]
+    for i in range(6):
+        rec.acc[0, i] = f0[6 + i]
     return ok, hh, ra, xdot
 
 
@@ -305,7 +311,7 @@ class FloatingTurbine:
         y[OMEGA] = rotor_speed
         n_lines = len(model.platform.mooring.lines) if model.mooring_model == "moordyn" else model.lines.n_lines
         rec = Records(np.full((n + 1, N_STATE), np.nan), np.full((n + 1, N_ROTOR_RECORD), np.nan),
-                      np.full((n + 1, n_lines), np.nan))
+                      np.full((n + 1, n_lines), np.nan), np.full((n + 1, 6), np.nan))
         run = _Run(platform_state(y, model), Forcing(external, self.ramp), model.packed(), self.rotor.arrays(),
                    self.rotor.drivetrain(), step_work(N_STATE, model.lines.n_lines), rec)
         gear = self.turbine.drivetrain.gearbox_ratio
@@ -395,7 +401,14 @@ class FloatingTurbine:
     def _dataset(self, rec: Records, n_done: int, meta: dict) -> xr.Dataset:
         ds = platform_dataset(self.platform, rec.y[:, :12], rec.tension, n_done, meta)
         channels = rotor_channels(ROTOR_CHANNELS, self.disk.inflow.model == "dynamic")
-        return ds.assign(channel_variables(channels, rec.rotor, n_done + 1))
+        ds = ds.assign(channel_variables(channels, rec.rotor, n_done + 1))
+        rows = n_done + 1
+        ds = ds.assign(channel_variables(PLATFORM_ACCELERATION_CHANNELS, body_accelerations(rec.y[:rows], rec.acc[:rows])))
+        if self.turbine.structure is not None:
+            ds = ds.assign(structural_channels(self.turbine, rec.y[:rows, :6], rec.y[:rows, 6:12], rec.acc[:rows],
+                                               rec.rotor[:rows], self.ramp[:rows], self.rotor.shaft_body,
+                                               self.rotor.apex_body))
+        return ds
 
 
 class _Run(NamedTuple):

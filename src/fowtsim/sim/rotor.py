@@ -23,8 +23,8 @@ from fowtsim._numerics.wrench import add_force
 from fowtsim.errors import ModelError
 from fowtsim.aero.dynamic_inflow import InflowState
 from fowtsim.aero.rotor import BemtMemory, BemtState, DiskArrays, RotorDisk, disk_loads_kernel
-from fowtsim.sim.state import (C_AERO_TORQUE, C_HH, C_OMEGA, C_PITCH, C_POWER, C_RA, C_REL, C_TAU1, C_THRUST,
-                               C_TORQUE, C_XDOT)
+from fowtsim.sim.state import (C_AERO_TORQUE, C_HH, C_HUB_FY, C_HUB_FZ, C_HUB_MY, C_HUB_MZ, C_OMEGA, C_PITCH,
+                               C_POWER, C_RA, C_REL, C_TAU1, C_THRUST, C_TORQUE, C_XDOT)
 from fowtsim.wind.field import SampleWork, WindField, WindGrid, sample_field, sample_work
 from fowtsim.model.choices import WIND_SIGNALS
 
@@ -148,6 +148,10 @@ def record_rotor(k, omega, pitch, torque, efficiency, gear, hub, hh, ra, xdot, t
     rec[k, C_XDOT] = xdot
     rec[k, C_REL] = hh - xdot
     rec[k, C_TAU1] = tau1
+    rec[k, C_HUB_FY] = hub[1]
+    rec[k, C_HUB_FZ] = hub[2]
+    rec[k, C_HUB_MY] = hub[4]
+    rec[k, C_HUB_MZ] = hub[5]
 
 
 @njit

@@ -57,15 +57,17 @@ def fairlead_channels(n_lines: int) -> tuple[Channel, ...]:
 
 # columns of the rotor record (both turbine loops fill the same layout)
 (C_OMEGA, C_PITCH, C_TORQUE, C_POWER, C_THRUST, C_AERO_TORQUE, C_HH, C_RA, C_WIND_OP, C_XDOT,
- C_REL, C_TAU1) = range(12)
-N_ROTOR_RECORD = 12
+ C_REL, C_TAU1, C_HUB_FY, C_HUB_FZ, C_HUB_MY, C_HUB_MZ) = range(16)
+N_ROTOR_RECORD = 16
+# the aerodynamic hub loads (shaft frame, about the apex) in the rotor record
+HUB_COLUMNS = (C_THRUST, C_HUB_FY, C_HUB_FZ, C_AERO_TORQUE, C_HUB_MY, C_HUB_MZ)
 ROTOR_CHANNELS = (
     Channel("RotSpeed", "rpm", "rotor speed", C_OMEGA, 30.0 / np.pi),
     Channel("BldPitch1", "deg", "blade pitch", C_PITCH, _DEG),
     Channel("GenTq", "kN m", "generator torque", C_TORQUE, 1e-3),
     Channel("GenPwr", "kW", "generator power", C_POWER, 1e-3),
-    Channel("RotThrust", "kN", "rotor thrust (along the shaft)", C_THRUST, 1e-3),
-    Channel("RotTorq", "kN m", "aerodynamic rotor torque", C_AERO_TORQUE, 1e-3),
+    Channel("RtFldFxh", "kN", "aerodynamic rotor thrust, along the shaft (AeroDyn's RtFldFxh)", C_THRUST, 1e-3),
+    Channel("RtFldMxh", "kN m", "aerodynamic rotor torque (AeroDyn's RtFldMxh)", C_AERO_TORQUE, 1e-3),
     Channel("Wind1VelX", "m/s", "hub-height wind (HHwind)", C_HH),
     Channel("RAwind", "m/s", "rotor-disk-averaged wind (Eq. 33)", C_RA),
     Channel("WindOp", "m/s", "operating-point wind of the paper's controller (NaN for other controllers)",
@@ -89,6 +91,28 @@ def rotor_channels(channels: tuple[Channel, ...], dynamic_inflow: bool) -> tuple
 ROTOR_LOAD_CHANNELS = tuple(
     Channel(name, "kN" if k < 3 else "kN m", "rotor load on the platform reference point, inertial axes", k, 1e-3)
     for k, name in enumerate(("RotFxi", "RotFyi", "RotFzi", "RotMxi", "RotMyi", "RotMzi")))
+
+
+# structural loads of the rigid tower, nacelle and rotor (fowtsim.structure.loads), as
+# ElastoDyn names them; computed after a run from the records, not recorded columns
+_LOAD_NAMES = {"F": ("kN", 1e-3, "shear force" ), "M": ("kN m", 1e-3, "moment")}
+STRUCTURAL_CHANNELS = tuple(
+    Channel(f"{prefix}{kind}{axis}{suffix}", _LOAD_NAMES[kind][0], f"{where} {_LOAD_NAMES[kind][2]} about/along "
+            f"{axis}{suffix} (rigid structure)", -1, _LOAD_NAMES[kind][1])
+    for prefix, suffix, where in (("TwrBs", "t", "tower-base"), ("YawBr", "p", "yaw-bearing"))
+    for kind in "FM" for axis in "xyz") + (
+    Channel("LSShftFxa", "kN", "low-speed shaft thrust: aerodynamic, weight and inertia of the rotor", -1, 1e-3),
+    Channel("RotThrust", "kN", "low-speed shaft thrust (ElastoDyn's RotThrust = LSShftFxa)", -1, 1e-3),
+    Channel("NcIMUTAxs", "m/s^2", "nacelle accelerometer acceleration along the shaft", -1),
+)
+PLATFORM_ACCELERATION_CHANNELS = (
+    Channel("PtfmTAxt", "m/s^2", "platform surge acceleration, platform axes", 0),
+    Channel("PtfmTAyt", "m/s^2", "platform sway acceleration, platform axes", 1),
+    Channel("PtfmTAzt", "m/s^2", "platform heave acceleration, platform axes", 2),
+    Channel("PtfmRAxt", "deg/s^2", "platform roll acceleration", 3, _DEG),
+    Channel("PtfmRAyt", "deg/s^2", "platform pitch acceleration", 4, _DEG),
+    Channel("PtfmRAzt", "deg/s^2", "platform yaw acceleration", 5, _DEG),
+)
 
 
 def channel_variables(channels, record: np.ndarray, n_rows: int | None = None, prefix: str = "") -> dict:

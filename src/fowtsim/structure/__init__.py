@@ -1,0 +1,1 @@
+"""The turbine structure: rigid-body load channels (tower, yaw bearing, shaft) and fatigue."""
