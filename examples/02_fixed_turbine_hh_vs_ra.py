@@ -21,4 +21,4 @@ for signal in ("hub", "rotor_average"):
     ds = FixedTurbine(turbine, disk, wind, controller, dt, signal).run(
         duration, start.rotor_speed, start.pitch, start.generator_torque).sel(time=slice(60, None))
     print(f"{signal:>13}: rotor speed {float(ds.RotSpeed.mean()):.3f} +- {float(ds.RotSpeed.std()):.3f} rpm, "
-          f"thrust std {float(ds.RotThrust.std()):.0f} kN, pitch std {float(ds.BldPitch1.std()):.2f} deg")
+          f"thrust std {float(ds.RtFldFxh.std()):.0f} kN, pitch std {float(ds.BldPitch1.std()):.2f} deg")

@@ -24,9 +24,11 @@ import fowtsim
 HERE = Path(__file__).resolve().parent
 # fowtsim case file -> the OpenFAST case it reproduces
 CASES = {"openfast_caseA2_quasi_steady.yaml": "A2", "openfast_caseA_dynamic_inflow.yaml": "A"}
-# fowtsim channel -> OpenFAST channel (and its unit's factor to fowtsim's)
+# fowtsim channel -> OpenFAST channel (and its unit's factor to fowtsim's); the thrust:
+# AeroDyn's aerodynamic RtFldFxh, and ElastoDyn's shaft RotThrust (weight and inertia too)
 CHANNELS = {"PtfmPitch": ("PtfmPitch", 1.0), "RotSpeed": ("RotSpeed", 1.0), "BldPitch1": ("BldPitch1", 1.0),
-            "RotThrust": ("RtFldFxh", 1e-3), "GenPwr": ("GenPwr", 1.0), "PtfmSurge": ("PtfmSurge", 1.0)}
+            "RtFldFxh": ("RtFldFxh", 1e-3), "GenPwr": ("GenPwr", 1.0), "PtfmSurge": ("PtfmSurge", 1.0),
+            "RotThrust": ("RotThrust", 1.0), "TwrBsMyt": ("TwrBsMyt", 1.0), "YawBrFxp": ("YawBrFxp", 1.0)}
 WAVE_FREQUENCY = 0.1  # Hz
 WINDOW = 300.0        # s: the last 300 s of 600
 
@@ -36,21 +38,28 @@ def amplitude(t: np.ndarray, x: np.ndarray, f: float = WAVE_FREQUENCY) -> float:
     return float(2.0 * abs(np.mean((x - x.mean()) * np.exp(-2j * np.pi * f * t))))
 
 
-def openfast_amplitudes(ref_dir: Path, case: str) -> dict:
+def openfast_figures(ref_dir: Path, case: str) -> dict:
+    """Mean, std and amplitude at the wave frequency per OpenFAST channel over the last
+    300 s: from the time series where the key-channel file has the channel, else (mean
+    and std only) from the statistics file."""
     data = pd.read_csv(ref_dir / f"case{case}-key_channels.csv.gz")
     data = data[data["Time[s]"] >= data["Time[s]"].iloc[-1] - WINDOW]
     t = data["Time[s]"].to_numpy()
     out = {}
     for column in data.columns[1:]:
-        out[column.split("[")[0]] = amplitude(t, data[column].to_numpy())
+        x = data[column].to_numpy()
+        out[column.split("[")[0]] = (float(x.mean()), float(x.std()), amplitude(t, x))
+    stats = json.loads((ref_dir / f"case{case}-stats_last300.json").read_text())
+    for name, value in stats.items():
+        if isinstance(value, dict) and "std" in value and name not in out:
+            out[name] = (value.get("mean", float("nan")), value["std"], float("nan"))
     return out
 
 
 def main(ref_dir: Path) -> dict:
     summary = {}
     for case_file, of_case in CASES.items():
-        stats = json.loads((ref_dir / f"case{of_case}-stats_last300.json").read_text())
-        of_amp = openfast_amplitudes(ref_dir, of_case)
+        reference = openfast_figures(ref_dir, of_case)
         run = fowtsim.simulate(HERE / case_file)
         ds = run.dataset
         ds = ds.sel(time=slice(float(ds.time[-1]) - WINDOW, None))
@@ -60,14 +69,12 @@ def main(ref_dir: Path) -> dict:
               f"{'amp 0.1Hz':>9s} {'OpenFAST':>9s}")
         for ours, (theirs, scale) in CHANNELS.items():
             x = ds[ours].values
-            ref = stats[theirs]
+            ref_mean, ref_std, ref_amp = (value * scale for value in reference[theirs])
             mean, std = float(x.mean()), float(x.std())
-            ref_mean, ref_std = ref["mean"] * scale, ref["std"] * scale
             amp = amplitude(t, x)
-            key = "RotThrust" if theirs == "RtFldFxh" else theirs
-            ref_amp = of_amp.get(key, float("nan")) if theirs != "RtFldFxh" else float("nan")
             diff = std / ref_std - 1.0
             summary[f"{of_case}_{ours}_std"] = round(diff, 4)
+            summary[f"{of_case}_{ours}_mean"] = round(mean / ref_mean - 1.0, 4)
             print(f"{ours:10s} {mean:10.3f} {ref_mean:10.3f} {std:9.4f} {ref_std:9.4f} {100 * diff:+6.1f}% "
                   f"{amp:9.4f} {ref_amp:9.4f}")
     print(json.dumps(summary))

@@ -392,3 +392,39 @@ def control(turbine_name, plot_gains, pitch_omega, pitch_zeta, torque_omega, tor
 
 if __name__ == "__main__":  # pragma: no cover
     main()
+
+
+@main.command()
+@click.argument("folder", type=click.Path(file_okay=False, path_type=Path))
+@click.option("--start", type=float, default=None,
+              help="Start of the window [s] (default: each case's statistics_after; 0 for OpenFAST files).")
+@click.option("--steel-m", default=4.0, show_default=True, type=click.FloatRange(min=1.0),
+              help="Wöhler exponent of the steel tower and shaft.")
+@click.option("--composite-m", default=10.0, show_default=True, type=click.FloatRange(min=1.0),
+              help="Wöhler exponent of the composite blades.")
+@click.option("--iec-class", default="I", show_default=True, type=click.Choice(["I", "II", "III"]),
+              help="IEC turbine class: the Weibull mean wind speed (0.2 V_ref) of the lifetime DEL.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path), default=None,
+              help="Output folder (default: FOLDER).")
+@click.option("--no-plots", is_flag=True, help="Write the tables only.")
+def loads(folder: Path, start, steel_m, composite_m, iec_class, out_dir, no_plots) -> None:
+    """Fatigue (damage-equivalent loads, rainflow by ASTM E1049) and extremes of the
+    structural load channels of every run in FOLDER: fowtsim .nc results (a run or a
+    sweep folder) and OpenFAST .outb/.out files, in one table; lifetime DEL per strategy
+    over the wind speeds (Weibull). Writes loads_summary.csv, loads_lifetime.csv and
+    del_vs_wind.png."""
+    from fowtsim.cases.loads_study import loads_report
+
+    try:
+        report = loads_report(folder, start=start, steel_exponent=steel_m, composite_exponent=composite_m,
+                              iec_class=iec_class, out_dir=out_dir, plot=not no_plots)
+    except _USER_ERRORS as exc:
+        _fail(exc)
+    runs = report.runs
+    dels = [k for k in runs if k.endswith("_del")]
+    click.echo(f"{len(runs['case'])} runs, {len(dels)} load channels")
+    for k in range(len(runs["case"])):
+        shown = "  ".join(f"{name[:-4]} {runs[name][k]:.4g}" for name in dels[:4])
+        click.echo(f"{runs['case'][k]:<40} {runs['strategy'][k]:<14} {runs['mean_wind_speed'][k]:6.2f}  {shown}")
+    for f in report.files:
+        click.echo(f"wrote {f}")

@@ -35,7 +35,7 @@ def test_floating_cases_run_and_summarise(tmp_path):
     result = CliRunner().invoke(main, ["run", *cases, "--out", str(out)])
     assert result.exit_code == 0, result.output
     ds = xr.open_dataset(out / "modified.nc")
-    for name in ("PtfmSurge", "PtfmPitch", "RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust", "Wind1VelX",
+    for name in ("PtfmSurge", "PtfmPitch", "RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RtFldFxh", "Wind1VelX",
                  "RAwind", "HubTVxi", "RelWindX", "FairTen1", "Wave1Elev"):
         assert name in ds and ds[name].attrs["units"], name
     assert ds.attrs["strategy"] == "modified"

@@ -131,7 +131,7 @@ def test_fixed_turbine_cases_run_and_summarise(tmp_path):
     result = CliRunner().invoke(main, ["run", *cases, "--out", str(out)])
     assert result.exit_code == 0, result.output
     ds = xr.open_dataset(out / "f-hub.nc")
-    for name in ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust", "Wind1VelX", "RAwind"):
+    for name in ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RtFldFxh", "Wind1VelX", "RAwind"):
         assert name in ds and ds[name].attrs["units"]
     assert ds.attrs["strategy"] == "modified" and ds.attrs["wind_signal"] == "hub"
     with open(out / "summary.csv") as fh:

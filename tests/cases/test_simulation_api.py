@@ -24,7 +24,7 @@ def test_stepping_to_the_end_is_the_compiled_run():
         sim.run_until(sim.duration)
         assert sim.finished and sim.time == pytest.approx(30.0)
         stepped = sim.results()
-    for name in ("PtfmPitch", "PtfmSurge", "RotSpeed", "BldPitch1", "GenTq", "RotThrust", "FairTen1", "WindOp"):
+    for name in ("PtfmPitch", "PtfmSurge", "RotSpeed", "BldPitch1", "GenTq", "RtFldFxh", "FairTen1", "WindOp"):
         assert np.array_equal(stepped[name].values, reference[name].values, equal_nan=True), name
 
 

@@ -136,7 +136,7 @@ def test_rotor_average_wind_control_fluctuates_less_than_hub_wind_control(iea15,
     for signal in ("hub", "rotor_average"):
         turbine = FixedTurbine(iea15, disk, field, PaperController(iea15, cs, strategy("baseline"), dt), dt, signal)
         ds = turbine.run(300.0, op.rotor_speed, op.pitch, op.generator_torque).sel(time=slice(50.0, None))
-        stats[signal] = (float(ds.RotSpeed.std()), float(ds.RotThrust.std()))
+        stats[signal] = (float(ds.RotSpeed.std()), float(ds.RtFldFxh.std()))
         assert_within_limits(ds, iea15.limits, dt)
     assert stats["rotor_average"][0] < stats["hub"][0]
     assert stats["rotor_average"][1] < stats["hub"][1]

@@ -109,7 +109,7 @@ def test_baseline_control_makes_the_platform_pitch_unstable_above_rated(still_wa
     for name in ("const_kbeta", "modified"):
         w = late[name]
         assert float(w.PtfmPitch.std()) < 0.2, name  # settles to a static offset
-        assert float(w.RotThrust.std()) < 0.02 * float(w.RotThrust.mean()), name  # and a constant thrust
+        assert float(w.RtFldFxh.std()) < 0.02 * float(w.RtFldFxh.mean()), name  # and a constant thrust
         assert float(w.RotSpeed.mean()) == pytest.approx(7.56, rel=0.02), name
 
 

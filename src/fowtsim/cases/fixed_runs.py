@@ -18,7 +18,7 @@ from fowtsim.io.tables import write_csv
 from fowtsim.io.turbines import load_turbine
 from fowtsim.sim.fixed import FixedTurbine
 
-SUMMARY_CHANNELS = ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust", "Wind1VelX", "RAwind")
+SUMMARY_CHANNELS = ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RtFldFxh", "Wind1VelX", "RAwind")
 
 
 @dataclass

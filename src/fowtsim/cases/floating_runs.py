@@ -25,7 +25,7 @@ from fowtsim.sim.floating import FloatingTurbine
 from fowtsim.sim.platform import PlatformModel, SimulationUnstable
 
 SUMMARY_CHANNELS = ("PtfmSurge", "PtfmHeave", "PtfmPitch", "RotSpeed", "BldPitch1", "GenTq", "GenPwr",
-                    "RotThrust", "RelWindX")
+                    "RtFldFxh", "RelWindX", "TwrBsMyt", "YawBrFxp", "RotThrust")
 
 
 @dataclass
@@ -112,7 +112,8 @@ def summary_rows(runs: list[FloatingRun]) -> dict[str, list]:
         rows["wind"].append(run.case.wind.kind)
         window = ds.sel(time=slice(run.case.output.statistics_after, None))
         for ch in SUMMARY_CHANNELS:
-            x = window[ch].values
+            # structural channels need the turbine's structure (an OpenFAST deck): NaN without
+            x = window[ch].values if ch in window else np.array([np.nan])
             rows[f"{ch}_mean"].append(float(np.mean(x)))
             rows[f"{ch}_std"].append(float(np.std(x)))
             rows[f"{ch}_max"].append(float(np.max(x)))

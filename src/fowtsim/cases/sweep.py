@@ -173,7 +173,8 @@ def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
 
 def write_summary(cases: list[SweepCase], out: Path) -> Path:
     """``sweep_summary.csv`` from the per-case files that exist (the varied values, the
-    status, and mean/std/max of every channel)."""
+    status, mean/std/max of every channel, and the DEL and time of the maximum of every
+    structural load channel)."""
     rows: list[dict[str, Any]] = []
     for c in cases:
         row: dict[str, Any] = {"case": c.name, **{k: v for k, v in c.values.items()}}
@@ -187,6 +188,10 @@ def write_summary(cases: list[SweepCase], out: Path) -> Path:
                 for r in csv.DictReader(fh):
                     for stat in ("mean", "std", "max"):
                         row[f"{r['channel']}_{stat}"] = float(r[stat])
+                    # structural loads: their DEL and when their extreme occurred
+                    if r.get("del") not in (None, "", "nan"):
+                        row[f"{r['channel']}_del"] = float(r["del"])
+                        row[f"{r['channel']}_time_of_max"] = float(r["time_of_max"])
         else:
             row["status"] = "not run"
         rows.append(row)

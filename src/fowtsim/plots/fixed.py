@@ -22,7 +22,7 @@ def plot_fixed_series(ds, path: str | Path, title: str = "") -> Path:
         ax.plot(t, ds.WindOp.values, lw=1.0, label="operating point")
     ax.set_ylabel("wind [m/s]")
     ax.legend(fontsize=7)
-    channel_panels(axes.flat[1:], ds, ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust"))
+    channel_panels(axes.flat[1:], ds, ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RtFldFxh"))
     finish_series_figure(fig, axes, ds, title)
     return save_figure(fig, path)
 
@@ -34,7 +34,7 @@ def plot_fixed_summary(rows: Mapping[str, list], path: str | Path) -> Path:
     v = np.asarray(rows["mean_wind_speed"], float)
     signals = sorted(set(rows["wind_signal"]))
     panels = [("RotSpeed", "rotor speed [rpm]"), ("BldPitch1", "blade pitch [deg]"),
-              ("GenPwr", "generator power [kW]"), ("RotThrust", "thrust [kN]")]
+              ("GenPwr", "generator power [kW]"), ("RtFldFxh", "thrust [kN]")]
     fig, axes = plt.subplots(2, 4, figsize=(15, 6))
     for col, (name, label) in enumerate(panels):
         for sig in signals:

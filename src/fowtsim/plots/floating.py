@@ -11,7 +11,7 @@ import numpy as np
 
 from fowtsim.plots._mpl import channel_panels, finish_series_figure, pyplot, save_figure
 
-SERIES = ("PtfmPitch", "RelWindX", "BldPitch1", "RotThrust", "RotSpeed", "PtfmSurge")
+SERIES = ("PtfmPitch", "RelWindX", "BldPitch1", "RtFldFxh", "RotSpeed", "PtfmSurge")
 
 
 def plot_floating_series(ds, path: str | Path, title: str = "") -> Path:
@@ -28,7 +28,7 @@ def plot_thrust_loops(datasets: Sequence, labels: Sequence[str], path: str | Pat
     fig, ax = plt.subplots(figsize=(6, 5))
     for ds, label in zip(datasets, labels):
         w = ds.sel(time=slice(start, None))
-        ax.plot(w.HubTVxi.values, w.RotThrust.values, lw=1.0, label=label)
+        ax.plot(w.HubTVxi.values, w.RtFldFxh.values, lw=1.0, label=label)
     ax.set_xlabel("hub fore-aft velocity [m/s]")
     ax.set_ylabel("thrust [kN]")
     ax.grid(alpha=0.3)
@@ -45,7 +45,7 @@ def plot_floating_summary(rows: Mapping[str, list], path: str | Path) -> Path:
     v = np.asarray(rows["mean_wind_speed"], float)
     strategies = list(dict.fromkeys(rows["strategy"]))
     panels = [("PtfmPitch_mean", "pitch mean [deg]"), ("PtfmPitch_std", "pitch std [deg]"),
-              ("PtfmPitch_max", "pitch max [deg]"), ("RotThrust_max", "thrust max [kN]"),
+              ("PtfmPitch_max", "pitch max [deg]"), ("RtFldFxh_max", "thrust max [kN]"),
               ("RotSpeed_mean", "rotor speed mean [rpm]"), ("RotSpeed_std", "rotor speed std [rpm]"),
               ("GenPwr_mean", "power mean [kW]"), ("overspeed_ratio", "overspeed ratio [-]")]
     fig, axes = plt.subplots(2, 4, figsize=(15, 7))

@@ -28,6 +28,7 @@ from fowtsim.model.turbine import Turbine
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.rotor import Drivetrain, check_wind_signal, record_rotor, rotor_aero_step, rotor_arrays
 from fowtsim.sim.state import C_WIND_OP, N_ROTOR_RECORD, ROTOR_CHANNELS, channel_variables, rotor_channels
+from fowtsim.sim.structure import structural_channels
 from fowtsim.wind.field import WindField
 
 @njit
@@ -109,7 +110,13 @@ class FixedTurbine:
             raise SimulationError(f"rotor run away or non-finite loads at t = {done * self.dt:.2f} s "
                                f"(rotor speed {out[done, 0]:.4f} rad/s)")
         channels = rotor_channels(ROTOR_CHANNELS, self.disk.inflow.model == "dynamic")
-        ds = xr.Dataset(channel_variables(channels, out), coords={"time": ("time", t, {"units": "s"})})
+        data = channel_variables(channels, out)
+        if self.turbine.structure is not None:
+            # the tower on a fixed foundation: the platform frame at rest
+            rest = np.zeros((t.size, 6))
+            data.update(structural_channels(self.turbine, rest, rest, rest, out, np.ones(t.size), self.shaft,
+                                            self.apex))
+        ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})})
         name = self.controller.name
         ds.attrs.update(turbine=self.turbine.name, strategy=name, wind_signal=self.wind_signal, dt=self.dt,
                         n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth, inflow=self.disk.inflow.model,

@@ -20,7 +20,9 @@ turning rotor, J its angular momentum per rotor speed about the shaft e_s). The 
 external loads are its aerodynamic hub loads with, about the shaft, the generator's
 reaction instead of the aerodynamic torque (the difference accelerates the rotor, Eq. 9).
 Loads are written in the platform's axes (ElastoDyn's tower-base t and yaw-bearing p
-frames for a rigid tower and zero yaw), forces in N, moments in N m.
+frames for a rigid tower and zero yaw), forces in N, moments in N m. The sums over the
+masses are done once, as the mass, first moment and inertia tensor about each cut
+(:func:`mass_properties`), so a run's loads cost a few vector operations per step.
 """
 
 from __future__ import annotations
@@ -68,36 +70,70 @@ def platform_motion(q: np.ndarray, v: np.ndarray, a: np.ndarray) -> Motion:
     return Motion(rotation_matrices(q[:, 3:6]), q[:, :3], v[:, 3:6], a[:, 3:6], a[:, :3])
 
 
-def point_accelerations(motion: Motion, points_body: np.ndarray) -> np.ndarray:
-    """Accelerations (n, k, 3) of body points (k, 3) (from the reference point)."""
-    r = np.einsum("nij,kj->nki", motion.rotation, points_body)
-    w = motion.angular_velocity[:, None, :]
-    return (motion.acceleration[:, None, :] + np.cross(motion.angular_acceleration[:, None, :], r)
-            + np.cross(w, np.cross(w, r)))
+class MassProperties(NamedTuple):
+    """A rigid set of point masses reduced about a cut point (platform frame)."""
+
+    mass: float                 # [kg]
+    first_moment: np.ndarray    # (3,) sum m (b - c) [kg m]
+    inertia: np.ndarray         # (3, 3) about the cut point, own inertias included [kg m^2]
+    cut: np.ndarray             # (3,) the cut point c [m]
 
 
-def cut_loads(motion: Motion, masses: PointMasses, cut_body: np.ndarray, force: np.ndarray, moment: np.ndarray,
-              spin: np.ndarray | None = None, gravity: float = GRAVITY) -> tuple[np.ndarray, np.ndarray]:
-    """Loads (force, moment about the cut point), each (n, 3) in the platform's axes, that
-    the rigid ``masses`` above a cut at ``cut_body`` (platform frame) put on the part
-    below, with external ``force`` and ``moment`` (about the cut point) on them, (n, 3)
-    inertial. ``spin``: (n, 3) angular momentum of turning parts [kg m^2/s], inertial."""
-    rot = motion.rotation
-    r = np.einsum("nij,kj->nki", rot, masses.position)
-    r_c = np.einsum("nij,j->ni", rot, cut_body)
-    acc = point_accelerations(motion, masses.position)
-    g = np.array([0.0, 0.0, -gravity])
-    weighed = masses.mass[None, :, None] * (g[None, None, :] - acc)  # m (g - a), (n, k, 3)
-    f = force + weighed.sum(axis=1)
-    m = moment + np.cross(r - r_c[:, None, :], weighed).sum(axis=1)
-    inertia = np.einsum("nij,kjl,nml->nkim", rot, masses.inertia, rot)  # R I R^T per mass
+def mass_properties(masses: PointMasses, cut_body: np.ndarray) -> MassProperties:
+    """Mass, first moment and inertia tensor about ``cut_body`` of ``masses``."""
+    d = masses.position - cut_body
+    point = np.einsum("k,kij->ij", masses.mass, np.einsum("ki,ki->k", d, d)[:, None, None] * np.eye(3)
+                      - np.einsum("ki,kj->kij", d, d))
+    return MassProperties(masses.total, masses.mass @ d, point + masses.inertia.sum(axis=0),
+                          np.asarray(cut_body, float))
+
+
+class BodyMotion(NamedTuple):
+    """The platform's motion in its own axes, each (n, 3)."""
+
+    gravity: np.ndarray               # g in platform axes [m/s^2]
+    acceleration: np.ndarray          # of the reference point [m/s^2]
+    angular_velocity: np.ndarray      # [rad/s]
+    angular_acceleration: np.ndarray  # [rad/s^2]
+
+
+def body_motion(motion: Motion, gravity: float = GRAVITY) -> BodyMotion:
+    """:class:`Motion` in the platform's axes (R^T of each vector)."""
+    to_body = lambda x: np.einsum("nji,nj->ni", motion.rotation, x)  # noqa: E731
+    g = np.broadcast_to(np.array([0.0, 0.0, -gravity]), motion.acceleration.shape)
+    return BodyMotion(to_body(g), to_body(motion.acceleration), to_body(motion.angular_velocity),
+                      to_body(motion.angular_acceleration))
+
+
+def point_acceleration(motion: BodyMotion, point_body: np.ndarray) -> np.ndarray:
+    """Acceleration (n, 3), platform axes, of the body point ``point_body`` (from the
+    reference point): a_0 + alpha x b + w x (w x b)."""
+    w = motion.angular_velocity
+    b = np.broadcast_to(point_body, w.shape)
+    return motion.acceleration + np.cross(motion.angular_acceleration, b) + np.cross(w, np.cross(w, b))
+
+
+def cut_loads(motion: BodyMotion, body: MassProperties, force: np.ndarray, moment: np.ndarray,
+              spin: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Loads (force, moment about the cut point), each (n, 3) in platform axes, that the
+    rigid ``body`` above a cut puts on the part below, with external ``force`` and
+    ``moment`` (about the cut point, platform axes) on it:
+
+        F = F_e + m (g - a_c) - alpha x S - w x (w x S)
+        M = M_e + S x (g - a_c) - I_c alpha - w x (I_c w) - w x h
+
+    (S the first moment and I_c the inertia about the cut point c, a_c the cut point's
+    acceleration, h the turning parts' angular momentum ``spin``): Newton and Euler for
+    the rigid body, sum m (g - a_i) and sum d_i x m (g - a_i) over its point masses."""
     w, alpha = motion.angular_velocity, motion.angular_acceleration
-    iw = np.einsum("nkij,nj->nki", inertia, w)
-    m -= np.einsum("nkij,nj->ni", inertia, alpha) + np.cross(w[:, None, :], iw).sum(axis=1)
+    s = np.broadcast_to(body.first_moment, w.shape)
+    relative = motion.gravity - point_acceleration(motion, body.cut)
+    f = force + body.mass * relative - np.cross(alpha, s) - np.cross(w, np.cross(w, s))
+    iw = w @ body.inertia.T
+    m = moment + np.cross(s, relative) - alpha @ body.inertia.T - np.cross(w, iw)
     if spin is not None:
-        m -= np.cross(w, spin)
-    to_body = np.transpose(rot, (0, 2, 1))
-    return np.einsum("nij,nj->ni", to_body, f), np.einsum("nij,nj->ni", to_body, m)
+        m = m - np.cross(w, spin)
+    return f, m
 
 
 class RotorLoadsSeries(NamedTuple):
@@ -112,38 +148,32 @@ class RotorLoadsSeries(NamedTuple):
 def structural_loads(structure: TurbineStructure, motion: Motion, rotor: RotorLoadsSeries,
                      shaft_body: np.ndarray, apex_body: np.ndarray, gravity: float = GRAVITY) -> dict[str, np.ndarray]:
     """The tower-base (``TwrBs*t``), yaw-bearing (``YawBr*p``) and low-speed-shaft
-    (``LSShftFxa``) loads [N, N m], the rotor's aerodynamic loads in those frames and the
-    nacelle accelerometer's acceleration along the shaft (``NcIMUTAxs`` [m/s^2]) of a run.
+    (``LSShftFxa``) loads [N, N m] and the nacelle accelerometer's acceleration along the
+    shaft (``NcIMUTAxs`` [m/s^2]) of a run.
 
     ``shaft_body`` (3, 3): the shaft frame in the platform frame (columns: downwind shaft
     axis, lateral, up); ``apex_body`` (3,): the rotor apex in the platform frame [m]."""
-    rot = motion.rotation
-    shaft = np.einsum("nij,jk->nik", rot, shaft_body)  # shaft frame in inertial axes
+    body = body_motion(motion, gravity)
     hub = rotor.hub * rotor.scale[:, None]
     # the rotor's loads on the nacelle at the apex: aerodynamic forces and out-of-plane
-    # moments, and about the shaft the generator's reaction
-    f_shaft = hub[:, :3]
+    # moments, and about the shaft the generator's reaction (platform axes)
     m_shaft = np.column_stack([rotor.generator_reaction * rotor.scale, hub[:, 4], hub[:, 5]])
-    f_rotor = np.einsum("nij,nj->ni", shaft, f_shaft)
-    m_rotor = np.einsum("nij,nj->ni", shaft, m_shaft)
-    apex = np.einsum("nij,j->ni", rot, apex_body)
-    e_s = shaft[:, :, 0]
+    f_rotor = hub[:, :3] @ shaft_body.T
+    m_rotor = m_shaft @ shaft_body.T
+    e_s = shaft_body[:, 0]
     spin = structure.spin_inertia * rotor.rotor_speed[:, None] * e_s
     out = {}
     for prefix, suffix, masses, height in (("TwrBs", "t", structure.above_tower_base, structure.tower_base_height),
                                            ("YawBr", "p", structure.above_yaw_bearing, structure.tower_top_height)):
         cut = np.array([0.0, 0.0, height])
-        r_c = np.einsum("nij,j->ni", rot, cut)
-        moment = m_rotor + np.cross(apex - r_c, f_rotor)
-        f, m = cut_loads(motion, masses, cut, f_rotor, moment, spin, gravity)
+        moment = m_rotor + np.cross(apex_body - cut, f_rotor)
+        f, m = cut_loads(body, mass_properties(masses, cut), f_rotor, moment, spin)
         for k, axis in enumerate("xyz"):
             out[f"{prefix}F{axis}{suffix}"] = f[:, k]
             out[f"{prefix}M{axis}{suffix}"] = m[:, k]
     # the shaft: the rotor (hub and blades) on the nacelle, along the shaft axis
-    rotor_acc = point_accelerations(motion, structure.rotor.position)
-    g = np.array([0.0, 0.0, -gravity])
-    shaft_force = f_rotor + (structure.rotor.mass[None, :, None] * (g - rotor_acc)).sum(axis=1)
-    out["LSShftFxa"] = np.einsum("ni,ni->n", shaft_force, e_s)
-    imu_acc = point_accelerations(motion, structure.imu_position[None, :])[:, 0, :]
-    out["NcIMUTAxs"] = np.einsum("ni,ni->n", imu_acc, e_s)
+    rotor_body = mass_properties(structure.rotor, structure.rotor.centre)
+    shaft_force = f_rotor + rotor_body.mass * (body.gravity - point_acceleration(body, structure.rotor.centre))
+    out["LSShftFxa"] = shaft_force @ e_s
+    out["NcIMUTAxs"] = point_acceleration(body, structure.imu_position) @ e_s
     return out

@@ -1,0 +1,124 @@
+"""Fatigue and extremes of load channels: rainflow counting (ASTM E1049-85, by the
+``rainflow`` package: ranges with half and full cycles), damage-equivalent loads, and
+their lifetime weighting over wind speeds by a Weibull distribution.
+
+Short-term DEL of a channel over a window of T seconds, Wöhler exponent m:
+
+    DEL = (sum_i n_i S_i^m / N_eq)^(1/m),   N_eq = f_eq T, f_eq = 1 Hz
+
+(n_i the cycle counts, 0.5 for half cycles; the 1 Hz equivalent load of MLife and
+pCrunch). Lifetime DEL over runs j at wind speeds V_j with probabilities p_j of their
+wind-speed bins (equal run lengths, so equal N_eq per second):
+
+    DEL_life = (sum_j p_j DEL_j^m / sum_j p_j)^(1/m).
+
+Default exponents by material (``wohler_exponent``): m = 4 for the steel tower and shaft
+(``TwrBs*``, ``YawBr*``, ``LSShft*``, ``RotThrust``), m = 10 for the composite blades
+(``Root*``, ``Spn*``); other channels get none (no DEL).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import rainflow
+
+EQUIVALENT_FREQUENCY = 1.0  # Hz
+# IEC 61400-1 annual mean wind speed at hub height by turbine class (0.2 V_ref)
+IEC_MEAN_WIND = {"I": 10.0, "II": 8.5, "III": 7.5}
+STEEL_EXPONENT = 4.0
+COMPOSITE_EXPONENT = 10.0
+_STEEL_PREFIXES = ("TwrBs", "YawBr", "LSShft", "RotThrust", "TwHt")
+_COMPOSITE_PREFIXES = ("Root", "Spn")
+
+
+def wohler_exponent(channel: str, steel: float = STEEL_EXPONENT, composite: float = COMPOSITE_EXPONENT) -> float | None:
+    """The Wöhler exponent of a load channel by its material, or None for a channel that is
+    not a structural load."""
+    if channel.startswith(_STEEL_PREFIXES):
+        return steel
+    if channel.startswith(_COMPOSITE_PREFIXES):
+        return composite
+    return None
+
+
+def rainflow_cycles(series: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(ranges, counts) of a series by ASTM E1049-85 rainflow counting (counts 0.5 for
+    the half cycles of the residue)."""
+    x = np.asarray(series, float)
+    x = x[np.isfinite(x)]
+    if x.size < 3:
+        return np.zeros(0), np.zeros(0)
+    cycles = rainflow.count_cycles(x)
+    if not cycles:
+        return np.zeros(0), np.zeros(0)
+    ranges, counts = (np.array(v, float) for v in zip(*cycles))
+    return ranges, counts
+
+
+def damage_equivalent_load(series: np.ndarray, exponent: float, duration: float,
+                           equivalent_frequency: float = EQUIVALENT_FREQUENCY) -> float:
+    """Short-term DEL of ``series`` over ``duration`` seconds for Wöhler exponent m, in the
+    series' unit (NaN for a series with no finite values)."""
+    if not exponent > 0 or not duration > 0:
+        raise ValueError(f"DEL needs a positive exponent and duration, got m = {exponent}, T = {duration}")
+    x = np.asarray(series, float)
+    if not np.any(np.isfinite(x)):
+        return float("nan")
+    ranges, counts = rainflow_cycles(x)
+    if ranges.size == 0:
+        return 0.0
+    # scale by the largest range first: S^10 of a moment in kN m overflows nothing, but
+    # keeps the sum well conditioned
+    s_max = ranges.max()
+    if s_max == 0.0:
+        return 0.0
+    total = np.sum(counts * (ranges / s_max) ** exponent)
+    return float(s_max * (total / (equivalent_frequency * duration)) ** (1.0 / exponent))
+
+
+def extreme(time: np.ndarray, series: np.ndarray) -> dict[str, float]:
+    """Minimum and maximum of a series and when they occur (NaN if it has no finite value)."""
+    x = np.asarray(series, float)
+    finite = np.isfinite(x)
+    if not finite.any():
+        return {"min": math.nan, "time_of_min": math.nan, "max": math.nan, "time_of_max": math.nan}
+    masked_max = np.where(finite, x, -np.inf)
+    masked_min = np.where(finite, x, np.inf)
+    i_max, i_min = int(np.argmax(masked_max)), int(np.argmin(masked_min))
+    return {"min": float(x[i_min]), "time_of_min": float(time[i_min]),
+            "max": float(x[i_max]), "time_of_max": float(time[i_max])}
+
+
+def weibull_bin_probabilities(wind_speeds: np.ndarray, mean_wind: float, shape: float = 2.0) -> np.ndarray:
+    """Probability of the wind-speed bin of each speed (bins bounded half-way between the
+    sorted distinct speeds, the outer ones extended by half a spacing) under a Weibull
+    distribution of mean ``mean_wind`` and ``shape`` (2: Rayleigh, IEC 61400-1). Runs at
+    the same speed share their bin's probability equally."""
+    v = np.asarray(wind_speeds, float)
+    if v.size == 0:
+        return np.zeros(0)
+    if not mean_wind > 0 or not shape > 0:
+        raise ValueError(f"Weibull needs a positive mean and shape, got {mean_wind}, {shape}")
+    scale = mean_wind / math.gamma(1.0 + 1.0 / shape)
+    cdf = lambda u: 1.0 - np.exp(-(np.maximum(u, 0.0) / scale) ** shape)  # noqa: E731
+    centres = np.unique(v)
+    if centres.size == 1:
+        return np.full(v.size, 1.0 / v.size)
+    mid = 0.5 * (centres[1:] + centres[:-1])
+    edges = np.concatenate([[centres[0] - (mid[0] - centres[0])], mid, [centres[-1] + (centres[-1] - mid[-1])]])
+    p_bin = cdf(edges[1:]) - cdf(edges[:-1])
+    index = np.searchsorted(centres, v)
+    share = np.bincount(index, minlength=centres.size)
+    return p_bin[index] / share[index]
+
+
+def lifetime_del(dels: np.ndarray, probabilities: np.ndarray, exponent: float) -> float:
+    """Lifetime DEL from short-term DELs of equal-length runs and their probabilities."""
+    d = np.asarray(dels, float)
+    p = np.asarray(probabilities, float)
+    ok = np.isfinite(d)
+    if not ok.any() or p[ok].sum() <= 0:
+        return float("nan")
+    return float((np.sum(p[ok] * d[ok] ** exponent) / p[ok].sum()) ** (1.0 / exponent))

@@ -1,0 +1,90 @@
+"""Rainflow counting and damage-equivalent loads against ASTM E1049-85's worked example and
+a sine of known amplitude; the Weibull weighting; ``fowtsim loads`` on a folder. Kind:
+analytic."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from fowtsim.post.fatigue import (damage_equivalent_load, extreme, lifetime_del, rainflow_cycles,
+                                  weibull_bin_probabilities, wohler_exponent)
+
+ASTM_SEQUENCE = [-2, 1, -3, 5, -1, 3, -4, 4, -2]  # ASTM E1049-85, Fig. 6 (rainflow counting)
+
+
+def test_rainflow_counts_the_astm_example():
+    """ASTM E1049-85, 5.4.4, Table 4: ranges 3 (0.5 cycles), 4 (1.5), 6 (0.5), 8 (1.0), 9 (0.5)."""
+    ranges, counts = rainflow_cycles(np.array(ASTM_SEQUENCE, float))
+    assert dict(zip(ranges.tolist(), counts.tolist())) == {3.0: 0.5, 4.0: 1.5, 6.0: 0.5, 8.0: 1.0, 9.0: 0.5}
+
+
+def test_del_of_the_astm_example_by_hand():
+    m, duration = 4.0, 10.0
+    by_hand = ((0.5 * 3**m + 1.5 * 4**m + 0.5 * 6**m + 1.0 * 8**m + 0.5 * 9**m) / duration) ** (1 / m)
+    assert damage_equivalent_load(np.array(ASTM_SEQUENCE, float), m, duration) == pytest.approx(by_hand, rel=1e-12)
+
+
+@pytest.mark.parametrize("m", [3.0, 4.0, 10.0])
+def test_del_of_a_sine(m):
+    """A cosine of amplitude A at f over T seconds (f T whole periods, peak to peak): f T
+    cycles of range 2A (the last as two half cycles), so the 1 Hz DEL is 2A f^(1/m)."""
+    amp, f, duration = 3.0, 0.1, 600.0
+    t = np.linspace(0.0, duration, 60001)
+    x = 5.0 + amp * np.cos(2 * np.pi * f * t)
+    assert damage_equivalent_load(x, m, duration) == pytest.approx(2 * amp * f ** (1 / m), rel=1e-9)
+
+
+def test_exponents_by_material():
+    assert wohler_exponent("TwrBsMyt") == 4.0
+    assert wohler_exponent("YawBrFxp", steel=3.0) == 3.0
+    assert wohler_exponent("RootMyc1") == 10.0
+    assert wohler_exponent("PtfmPitch") is None
+
+
+def test_extreme_and_its_time():
+    t = np.arange(5.0)
+    e = extreme(t, np.array([1.0, np.nan, 7.0, -2.0, 3.0]))
+    assert (e["max"], e["time_of_max"], e["min"], e["time_of_min"]) == (7.0, 2.0, -2.0, 3.0)
+
+
+def test_weibull_bins_and_lifetime_del():
+    """Rayleigh (k = 2) of mean 10 m/s: the bin probabilities are differences of its CDF
+    at the bin edges; equal DELs give that DEL back."""
+    speeds = np.array([8.0, 12.0, 16.0, 12.0])
+    p = weibull_bin_probabilities(speeds, 10.0, 2.0)
+    scale = 10.0 / math.gamma(1.5)
+    cdf = lambda u: 1 - math.exp(-(u / scale) ** 2)  # noqa: E731
+    assert p[1] == pytest.approx(0.5 * (cdf(14.0) - cdf(10.0)), rel=1e-12)
+    assert p[1] == p[3]
+    assert p[0] == pytest.approx(cdf(10.0) - cdf(6.0), rel=1e-12)
+    assert lifetime_del(np.full(4, 7.0), p, 4.0) == pytest.approx(7.0, rel=1e-12)
+    assert lifetime_del(np.array([1.0, 2.0, 3.0, 2.0]), p, 4.0) == pytest.approx(
+        (np.sum(p * np.array([1.0, 2.0, 3.0, 2.0]) ** 4) / p.sum()) ** 0.25, rel=1e-12)
+
+
+def test_loads_command_on_a_folder(tmp_path):
+    """Two runs of two strategies at two wind speeds: one row per run with its DEL and
+    extremes, one lifetime row per strategy."""
+    from fowtsim.cases.loads_study import loads_report
+
+    t = np.linspace(0.0, 100.0, 1001)
+    for k, (strategy, wind, amp) in enumerate((("a", 8.0, 1.0), ("a", 12.0, 2.0), ("b", 8.0, 3.0))):
+        ds = xr.Dataset({"TwrBsMyt": (("time",), 100.0 + amp * np.sin(0.2 * np.pi * t), {"units": "kN m"}),
+                         "PtfmPitch": (("time",), np.zeros(t.size), {"units": "deg"})},
+                        coords={"time": ("time", t, {"units": "s"})},
+                        attrs={"strategy": strategy, "mean_wind_speed": wind})
+        ds.to_netcdf(tmp_path / f"run{k}.nc")
+    report = loads_report(tmp_path, plot=False)
+    runs = report.runs
+    assert runs["case"] == ["run0", "run1", "run2"]
+    assert "PtfmPitch_del" not in runs
+    assert runs["TwrBsMyt_del"][2] == pytest.approx(3 * runs["TwrBsMyt_del"][0], rel=1e-3)
+    assert runs["TwrBsMyt_max"][1] == pytest.approx(102.0, abs=1e-3)
+    life = report.lifetime
+    assert life["strategy"] == ["a", "b"]
+    assert life["TwrBsMyt_lifetime_del"][1] == pytest.approx(runs["TwrBsMyt_del"][2], rel=1e-12)
+    assert (tmp_path / "loads_summary.csv").is_file() and (tmp_path / "loads_lifetime.csv").is_file()
