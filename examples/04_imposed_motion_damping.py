@@ -1,12 +1,18 @@
 """Thrust against hub velocity for imposed platform motion at 12 m/s (paper Fig. 14):
 surge 1 m at 0.1 Hz and pitch 1 deg at 0.036 Hz about the system's CoM, with the three
 control strategies of Table 3; prints the aerodynamic damping (the thrust in phase with
-the hub velocity) and writes the loops to fig14_thrust_loops.png.
+the hub velocity) and writes the loops to fig14_thrust_loops.png. With
+``--dynamic-inflow`` the rotor's induction lags the loads (Øye's filter, AeroDyn's
+DBEMT; docs/paper-comparison.md, "With dynamic inflow").
 
-Run: .venv/bin/python examples/04_imposed_motion_damping.py
+Run: .venv/bin/python examples/04_imposed_motion_damping.py [--dynamic-inflow]
 """
 
+import sys
+
 import numpy as np
+
+from fowtsim.aero.dynamic_inflow import DynamicInflow
 
 from fowtsim.cases.control_study import control_schedule
 from fowtsim.control.strategies import PaperController, strategy
@@ -18,6 +24,8 @@ from fowtsim.wind.field import steady_field
 
 turbine = load_turbine("IEA-15-240-RWT")
 schedule, steady, disk = control_schedule(turbine)
+if "--dynamic-inflow" in sys.argv:
+    disk = disk.with_inflow(DynamicInflow("dynamic"))
 dt, wind_speed, com_height = 0.05, 12.0, -1.67  # Table 1: CoM 1.67 m below the still-water level
 wind = steady_field(wind_speed, turbine.rotor.hub_height)
 start = steady.operating_point(wind_speed)

@@ -422,9 +422,12 @@ def loads(folder: Path, start, steel_m, composite_m, iec_class, out_dir, no_plot
         _fail(exc)
     runs = report.runs
     dels = [k for k in runs if k.endswith("_del")]
-    click.echo(f"{len(runs['case'])} runs, {len(dels)} load channels")
+    main_dels = [f"{c}_del" for c in ("TwrBsMyt", "TwrBsMxt", "YawBrMyp", "RotThrust") if f"{c}_del" in runs]
+    click.echo(f"{len(runs['case'])} runs, {len(dels)} load channels; DEL (1 Hz) of:")
     for k in range(len(runs["case"])):
-        shown = "  ".join(f"{name[:-4]} {runs[name][k]:.4g}" for name in dels[:4])
+        shown = "  ".join(f"{name[:-4]} {runs[name][k]:.4g}" for name in (main_dels or dels[:4]))
         click.echo(f"{runs['case'][k]:<40} {runs['strategy'][k]:<14} {runs['mean_wind_speed'][k]:6.2f}  {shown}")
+    if report.skipped:
+        click.echo(f"left out {len(report.skipped)} failed runs: {', '.join(report.skipped)}")
     for f in report.files:
         click.echo(f"wrote {f}")

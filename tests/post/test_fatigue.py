@@ -88,3 +88,40 @@ def test_loads_command_on_a_folder(tmp_path):
     assert life["strategy"] == ["a", "b"]
     assert life["TwrBsMyt_lifetime_del"][1] == pytest.approx(runs["TwrBsMyt_del"][2], rel=1e-12)
     assert (tmp_path / "loads_summary.csv").is_file() and (tmp_path / "loads_lifetime.csv").is_file()
+
+
+def test_loads_reads_openfast_text_output(tmp_path):
+    """An OpenFAST .out file (its text format: header, channel names, units, data) in the
+    same table, with the same DEL as the same series from fowtsim."""
+    from fowtsim.cases.loads_study import loads_report
+
+    t = np.linspace(0.0, 100.0, 1001)
+    moment = 2.0e5 + 5.0e4 * np.cos(0.2 * np.pi * t)
+    lines = ["", "Predictions were generated on 16-Dec-2026 at 06:00:00 using OpenFAST, compiled as a 64-bit "
+             "application using double precision", "linked with NWTC Subroutine Library", "",
+             "Description from the FAST input file: test case", "",
+             "Time\tWind1VelX\tTwrBsMyt", "(s)\t(m/s)\t(kN-m)"]
+    lines += [f"{a:.4f}\t{12.0:.4f}\t{b:.6e}" for a, b in zip(t, moment)]
+    (tmp_path / "openfast.out").write_text("\n".join(lines) + "\n")
+    report = loads_report(tmp_path, plot=False)
+    runs = report.runs
+    assert runs["code"] == ["OpenFAST"]
+    assert runs["mean_wind_speed"][0] == pytest.approx(12.0)
+    assert runs["TwrBsMyt_del"][0] == pytest.approx(damage_equivalent_load(moment, 4.0, 100.0), rel=1e-6)
+    assert runs["TwrBsMyt_max"][0] == pytest.approx(2.5e5, rel=1e-6)
+
+
+def test_loads_leaves_out_failed_runs(tmp_path):
+    from fowtsim.cases.loads_study import loads_report
+    from fowtsim.io.errors import InputFileError
+
+    t = np.linspace(0.0, 10.0, 101)
+    good = xr.Dataset({"TwrBsMyt": (("time",), np.sin(t))}, coords={"time": t}, attrs={"strategy": "a"})
+    good.to_netcdf(tmp_path / "run.nc")
+    bad = good.assign_attrs(status="failed: simulation unstable at t = 5 s")
+    bad.to_netcdf(tmp_path / "other.nc")
+    report = loads_report(tmp_path, plot=False)
+    assert report.runs["case"] == ["run"] and report.skipped == ["other.nc"]
+    (tmp_path / "run.nc").unlink()
+    with pytest.raises(InputFileError, match="no finished runs"):
+        loads_report(tmp_path, plot=False)

@@ -27,6 +27,12 @@ class LoadsReport:
     runs: dict[str, list]       # one row per run: case, code, strategy, wind, per channel DEL / max / time
     lifetime: dict[str, list]   # one row per strategy: lifetime DEL per channel
     files: list[Path]
+    skipped: list[str]          # partial results of failed runs, left out
+
+
+def _failed(path: Path, ds: xr.Dataset) -> bool:
+    """A failed run's partial time series (``<name>_failed.nc``, marked ``status: failed``)."""
+    return path.stem.endswith("_failed") or str(ds.attrs.get("status", "")).startswith("failed")
 
 
 def _load(path: Path) -> tuple[xr.Dataset, dict]:
@@ -53,7 +59,8 @@ def loads_report(folder: str | Path, *, start: float | None = None, steel_expone
     ``statistics_after``, 0 for OpenFAST files); lifetime DEL per strategy with wind
     speeds weighted by a Weibull distribution of the IEC class's mean wind (0.2 V_ref) and
     ``weibull_shape``. Writes ``loads_summary.csv``, ``loads_lifetime.csv`` and
-    ``del_vs_wind.png`` into ``out_dir`` (default: the folder)."""
+    ``del_vs_wind.png`` into ``out_dir`` (default: the folder). The partial results of
+    failed runs are left out and listed in ``skipped``."""
     folder = Path(folder)
     if not folder.is_dir():
         raise InputFileError(folder, "not a folder of results")
@@ -64,8 +71,14 @@ def loads_report(folder: str | Path, *, start: float | None = None, steel_expone
         raise InputFileError(folder, "no results (.nc, .outb or .out files) in this folder")
     rows: list[dict] = []
     exponents: dict[str, float] = {}
+    skipped: list[str] = []
     for path in paths:
         ds, info = _load(path)
+        if _failed(path, ds):
+            # the loads of a run that diverged are not a design load: never in the table
+            skipped.append(path.name)
+            ds.close()
+            continue
         t0 = info["start"] if start is None else start
         window = ds.sel(time=slice(t0, None))
         t = np.asarray(window.time.values, float)
@@ -86,6 +99,8 @@ def loads_report(folder: str | Path, *, start: float | None = None, steel_expone
             row[f"{name}_min"] = ext["min"]
         rows.append(row)
         ds.close()
+    if not rows:
+        raise InputFileError(folder, f"no finished runs here (left out as failed: {', '.join(skipped)})")
     columns: list[str] = []
     for r in rows:
         columns += [k for k in r if k not in columns]
@@ -98,11 +113,12 @@ def loads_report(folder: str | Path, *, start: float | None = None, steel_expone
         from fowtsim.plots.loads import plot_del_against_wind
 
         files.append(plot_del_against_wind(runs, sorted(exponents), out / "del_vs_wind.png"))
-    return LoadsReport(runs, lifetime, files)
+    return LoadsReport(runs, lifetime, files, skipped)
 
 
 def _lifetime(rows: list[dict], exponents: dict[str, float], mean_wind: float, shape: float) -> dict[str, list]:
-    table: dict[str, list] = {"strategy": [], "code": [], "runs": [], "wind_speeds": []}
+    table: dict[str, list] = {"strategy": [], "code": [], "runs": [], "wind_speeds": [], "missing_wind_speeds": []}
+    every = np.unique([r["mean_wind_speed"] for r in rows if math.isfinite(r["mean_wind_speed"])])
     for name in sorted(exponents):
         table[f"{name}_lifetime_del"] = []
     groups: dict[tuple[str, str], list[dict]] = {}
@@ -113,7 +129,10 @@ def _lifetime(rows: list[dict], exponents: dict[str, float], mean_wind: float, s
         table["strategy"].append(strategy)
         table["code"].append(code)
         table["runs"].append(len(members))
-        table["wind_speeds"].append(" ".join(f"{v:g}" for v in np.unique(winds[np.isfinite(winds)])))
+        have = np.unique(winds[np.isfinite(winds)])
+        table["wind_speeds"].append(" ".join(f"{v:g}" for v in have))
+        # a strategy without some of the folder's wind speeds (failed runs) is not comparable
+        table["missing_wind_speeds"].append(" ".join(f"{v:g}" for v in np.setdiff1d(every, have)))
         ok = np.isfinite(winds)
         p = weibull_bin_probabilities(winds[ok], mean_wind, shape) if ok.any() else np.zeros(0)
         for name in sorted(exponents):

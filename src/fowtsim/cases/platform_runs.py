@@ -56,6 +56,8 @@ def save_partial(exc: SimulationUnstable, out: Path | None, name: str) -> None:
     """The time series of an unstable run up to the failure, as ``<name>_failed.nc``."""
     if out is not None and exc.partial is not None:
         Path(out).mkdir(parents=True, exist_ok=True)
+        # marked, so no later reading takes it for a finished run
+        exc.partial.attrs["status"] = f"failed: {exc}"
         write_results(exc.partial, Path(out) / f"{name}_failed.nc")
 
 
