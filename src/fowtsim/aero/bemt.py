@@ -143,16 +143,22 @@ def _asin_small(x):
 
 
 @njit(inline="always")
-def _evaluate_sc(phi, sphi, cphi, vx, vy, theta, sigma_p, c_tip, c_hub, polars):
-    """:func:`_evaluate` with sin(phi) and cos(phi) given (the warm iteration carries them)."""
+def section_coefficients(phi, sphi, cphi, theta, polars):
+    """Angle of attack (Eq. 4, wrapped to -pi..pi) and the normal and tangential force
+    coefficients (Eqs. 7-8) of a section at inflow angle phi and local pitch theta."""
     alpha = phi - theta
     if alpha > math.pi:
         alpha -= 2.0 * math.pi
     elif alpha < -math.pi:
         alpha += 2.0 * math.pi
     cl, cd = uniform_lookup_pair(polars.cl, polars.cd, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
-    cn = cl * cphi + cd * sphi
-    ct = cl * sphi - cd * cphi
+    return alpha, cl * cphi + cd * sphi, cl * sphi - cd * cphi
+
+
+@njit(inline="always")
+def _evaluate_sc(phi, sphi, cphi, vx, vy, theta, sigma_p, c_tip, c_hub, polars):
+    """:func:`_evaluate` with sin(phi) and cos(phi) given (the warm iteration carries them)."""
+    alpha, cn, ct = section_coefficients(phi, sphi, cphi, theta, polars)
     F = _loss_factor(c_tip, c_hub, abs(sphi))
     k = sigma_p * cn / (4.0 * F * sphi * sphi)
     kp = sigma_p * ct / (4.0 * F * sphi * cphi)
@@ -243,17 +249,12 @@ def sector_at_induction(vx, vy, u, v, theta, polars, qs, out):
         phi = qs[OUT_PHI] + _asin_small(sd)
     else:
         phi = math.atan2(ux, uy)
-    alpha = phi - theta
-    if alpha > math.pi:
-        alpha -= 2.0 * math.pi
-    elif alpha < -math.pi:
-        alpha += 2.0 * math.pi
-    cl, cd_ = uniform_lookup_pair(polars.cl, polars.cd, polars.row, polars.alpha0, polars.inv_dalpha, alpha)
+    alpha, cn, ct = section_coefficients(phi, sphi, cphi, theta, polars)
     out[OUT_PHI] = phi
     out[OUT_ALPHA] = alpha
     out[OUT_W] = w
-    out[OUT_CN] = cl * cphi + cd_ * sphi
-    out[OUT_CT] = cl * sphi - cd_ * cphi
+    out[OUT_CN] = cn
+    out[OUT_CT] = ct
 
 
 @njit
