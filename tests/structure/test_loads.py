@@ -117,3 +117,63 @@ def test_tower_and_shaft_loads_against_openfast_quasi_steady():
         assert float(ds[ours].std()) == pytest.approx(stats[theirs]["std"], rel=0.05), ours
     assert float(ds.RtFldFxh.std()) == pytest.approx(stats["RtFldFxh"]["std"] * 1e-3, rel=0.05)
     assert float(ds.PtfmPitch.mean()) == pytest.approx(stats["PtfmPitch"]["mean"], rel=0.05)
+
+
+def _still_rotor(n):
+    return np.zeros((n, 6)), np.zeros(n)
+
+
+def test_blade_at_rest_horizontal_carries_its_own_weight(iea15):
+    """No tilt, no cone, the platform and the rotor at rest, blade 1 horizontal (azimuth
+    90 deg, moving down): the root moment is its weight's, in the rotor plane,
+    sum m g s (the integral of the deck's mass distribution), and no out-of-plane part."""
+    import dataclasses
+
+    from fowtsim.sim.structure import blade_masses
+    from fowtsim.structure.loads import blade_root_loads
+
+    rotor = dataclasses.replace(iea15.rotor, shaft_tilt=0.0, cone_angle=0.0)
+    turbine = dataclasses.replace(iea15, rotor=rotor)
+    blade = turbine.rotor.blade
+    masses = blade_masses(turbine)
+    n = 2
+    zero = np.zeros((n, 6))
+    motion = platform_motion(zero, zero, zero)
+    mx, my = blade_root_loads(masses, rotor.hub_radius, 0.0, motion, np.full(n, np.pi / 2), np.zeros(n),
+                              np.zeros(n), np.zeros((n, 2)), shaft_to_inertial(0.0),
+                              np.array([rotor.apex_offset[0], 0.0, rotor.hub_height]))
+    s = blade.mass_span - blade.mass_span[0]
+    m0, m1, s0, s1 = blade.mass_density[:-1], blade.mass_density[1:], s[:-1], s[1:]
+    # the integral of m(s) s for the deck's density, linear between its stations
+    by_hand = GRAVITY * np.sum((s1 - s0) / 6.0 * (m0 * (2 * s0 + s1) + m1 * (s0 + 2 * s1)))
+    assert mx == pytest.approx(np.full(n, by_hand), rel=1e-9)
+    assert my == pytest.approx(np.zeros(n), abs=1e-9 * by_hand)
+    # upward (azimuth 0): the weight along the blade, no bending moment
+    mx0, my0 = blade_root_loads(masses, rotor.hub_radius, 0.0, motion, np.zeros(n), np.zeros(n), np.zeros(n),
+                                np.zeros((n, 2)), shaft_to_inertial(0.0),
+                                np.array([rotor.apex_offset[0], 0.0, rotor.hub_height]))
+    assert np.max(np.abs(np.concatenate([mx0, my0]))) < 1e-9 * by_hand
+
+
+def test_spinning_coned_blade_centrifugal_moment(iea15):
+    """Rotor at constant speed, no gravity: the centrifugal force of a blade coned upwind
+    by gamma bends it back downwind (positive out-of-plane), sum m Omega^2 (s cos g) s sin g
+    (arm s along the blade, the force perpendicular to the shaft at distance s cos g from it,
+    the root at the hub radius adding R_h sin g cos g ... taken exactly by hand here)."""
+    from fowtsim.sim.structure import blade_masses
+    from fowtsim.structure.loads import blade_root_loads
+
+    rotor = iea15.rotor
+    masses = blade_masses(iea15)
+    n, omega, g = 2, 0.8, rotor.cone_angle
+    zero = np.zeros((n, 6))
+    mx, my = blade_root_loads(masses, rotor.hub_radius, g, platform_motion(zero, zero, zero), np.full(n, 1.0),
+                              np.full(n, omega), np.zeros(n), np.zeros((n, 2)), shaft_to_inertial(0.0),
+                              np.zeros(3), gravity=0.0)
+    s = masses.position[:, 2]
+    radius = (rotor.hub_radius + s) * math.cos(g)          # distance from the shaft axis
+    # centrifugal force m Omega^2 radius, outward from the axis; its moment about the root
+    # (arm s along e_s): s e_s x F e_r = -s F sin(g) e_t -> out-of-plane (about -e_t) + s F sin(g)
+    by_hand = np.sum(masses.mass * omega**2 * radius * s * math.sin(g))
+    assert my == pytest.approx(np.full(n, by_hand), rel=1e-9)
+    assert mx == pytest.approx(np.zeros(n), abs=1e-9 * abs(by_hand))

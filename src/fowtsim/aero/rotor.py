@@ -68,6 +68,7 @@ class DiskArrays(NamedTuple):
     cd: np.ndarray        # (N_r, n_alpha) drag per station
     alpha0: float         # first angle of the grid [rad]
     inv_dalpha: float     # inverse grid step [1/rad]
+    root_arm: np.ndarray  # (N_r,) distance of the station from the blade root along the pitch axis [m]
 
 
 class BemtMemory(NamedTuple):
@@ -200,7 +201,7 @@ class RotorDisk:
         return DiskArrays(self.r, self.ds, self.chord, self.twist, self.sigma_p, self.c_tip, self.c_hub,
                           axis_ratio, sweep_inflow, self.e_n, self.e_t, self.positions,
                           float(rotor.n_blades), float(rotor.air_density),
-                          p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha))
+                          p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha), self.r - rotor.hub_radius)
 
     def inflow_state(self) -> InflowState:
         """A fresh state of the inflow model for this disk."""
@@ -341,6 +342,42 @@ def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
     if dynamic:
         end_step(inflow, a_sum / (n_r * n_t), u0_sum / (n_r * n_t))
     return n_eval
+
+
+@njit
+def blade_root_aero(psi, disk, sectors, root):
+    """Aerodynamic root moments of the blades, blade k at azimuth psi + 2 pi k / B (from
+    the upward position in the direction of rotation): ``root[2 k]`` in-plane (about the
+    coned blade's x_c, the normal of the coned surface: ElastoDyn's RootMxc) and
+    ``root[2 k + 1]`` out-of-plane (about y_c, against the blade's motion: RootMyc) [N m],
+    for at most ``root.size // 2`` blades.
+
+    A blade's load per length is its sector's times N_theta / B (a sector carries B / N_theta
+    of the annulus, Eq. 5), taken linearly in azimuth between the two sectors whose centres
+    bracket the blade; the arms run along the pitch axis from the root (a curved blade's
+    offsets from it are left out of these moments)."""
+    n_r, n_t = sectors.shape[0], sectors.shape[1]
+    n_b = int(disk.n_blades)
+    two_pi = 2.0 * math.pi
+    for k in range(root.size):
+        root[k] = math.nan
+    for b in range(min(n_b, root.size // 2)):
+        a = (psi + two_pi * b / n_b) % two_pi
+        x = a * n_t / two_pi - 0.5
+        j = math.floor(x)
+        w = x - j
+        j0 = int(j) % n_t
+        j1 = (j0 + 1) % n_t
+        edge = 0.0
+        flap = 0.0
+        for i in range(n_r):
+            q = 0.5 * disk.rho * disk.chord[i] * disk.ds[i] * disk.root_arm[i]
+            w0 = sectors[i, j0, bemt.OUT_W]
+            w1 = sectors[i, j1, bemt.OUT_W]
+            flap += q * ((1.0 - w) * w0 * w0 * sectors[i, j0, bemt.OUT_CN] + w * w1 * w1 * sectors[i, j1, bemt.OUT_CN])
+            edge += q * ((1.0 - w) * w0 * w0 * sectors[i, j0, bemt.OUT_CT] + w * w1 * w1 * sectors[i, j1, bemt.OUT_CT])
+        root[2 * b] = edge
+        root[2 * b + 1] = flap
 
 
 _STEADY_INFLOW = DynamicInflow()  # steady loads: the induction in equilibrium with them

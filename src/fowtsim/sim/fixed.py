@@ -47,7 +47,7 @@ def fixed_loop(n_steps, dt, omega0, drive, hub_signal_weight, rotor, controller,
         pitch, torque = current_commands(controller)
         hh, ra = rotor_aero_step(n * dt, omega, pitch, n > 0, rotor)
         signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
-        record_rotor(n, omega, pitch, torque, efficiency, gear, hub, hh, ra, 0.0, inflow_tau1(rotor.inflow), out)
+        record_rotor(n, omega, pitch, torque, efficiency, gear, rotor.work, hh, ra, 0.0, inflow_tau1(rotor.inflow), out)
         if not np.isfinite(hub[3]) or not (omega > 0.0) or omega > 10.0:
             return n
         # the controller sees this step's measurements; its commands act from the next step
@@ -135,7 +135,7 @@ class FixedTurbine:
         for n in range(n_steps + 1):
             t = n * self.dt
             hh, ra = rotor_aero_step(t, omega, pitch, n > 0, rotor)
-            record_rotor(n, omega, pitch, torque, eff, gear, hub, hh, ra, 0.0, inflow_tau1(rotor.inflow), out)
+            record_rotor(n, omega, pitch, torque, eff, gear, rotor.work, hh, ra, 0.0, inflow_tau1(rotor.inflow), out)
             if not np.isfinite(hub[3]) or not omega > 0.0 or omega > 10.0:
                 return n
             signal = hub_weight * hh + (1.0 - hub_weight) * ra

@@ -130,7 +130,7 @@ def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, 
 def _record(k, y, pitch, torque, efficiency, gear, rotor, hh, ra, xdot, rec):
     for i in range(N_STATE):
         rec.y[k, i] = y[i]
-    record_rotor(k, y[OMEGA], pitch, torque, efficiency, gear, rotor.work.hub, hh, ra, xdot, inflow_tau1(rotor.inflow),
+    record_rotor(k, y[OMEGA], pitch, torque, efficiency, gear, rotor.work, hh, ra, xdot, inflow_tau1(rotor.inflow),
                  rec.rotor)
 
 
@@ -446,7 +446,8 @@ def imposed_motion_loop(n_steps, dt, q_series, v_series, omega0, rotor, drive, c
             y[6 + i] = v_series[n, i]
         y[OMEGA] = omega
         hh, ra, xdot = floating_rotor(n * dt, y, pitch, torque, 1.0, n > 0, rotor, gear, rotor_force)
-        record_rotor(n, omega, pitch, torque, efficiency, gear, hub, hh, ra, xdot, inflow_tau1(rotor.inflow), rec_rotor)
+        record_rotor(n, omega, pitch, torque, efficiency, gear, rotor.work, hh, ra, xdot, inflow_tau1(rotor.inflow),
+                     rec_rotor)
         for i in range(6):
             rec_force[n, i] = rotor_force[i]
         if not np.isfinite(hub[3]) or not (0.0 < omega < MAX_ROTOR_SPEED):

@@ -14,6 +14,7 @@ velocities V_a, V_t of Eq. 3), in the shaft frame R R_tilt.
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -22,8 +23,9 @@ from fowtsim._numerics import njit, rotation_xyz
 from fowtsim._numerics.wrench import add_force
 from fowtsim.errors import ModelError
 from fowtsim.aero.dynamic_inflow import InflowState
-from fowtsim.aero.rotor import BemtMemory, BemtState, DiskArrays, RotorDisk, disk_loads_kernel
-from fowtsim.sim.state import (C_AERO_TORQUE, C_HH, C_HUB_FY, C_HUB_FZ, C_HUB_MY, C_HUB_MZ, C_OMEGA, C_PITCH,
+from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY
+from fowtsim.aero.rotor import BemtMemory, BemtState, DiskArrays, RotorDisk, blade_root_aero, disk_loads_kernel
+from fowtsim.sim.state import (C_AERO_TORQUE, C_AZIMUTH, C_ROOT_MXC1, C_HH, C_HUB_FY, C_HUB_FZ, C_HUB_MY, C_HUB_MZ, C_OMEGA, C_PITCH,
                                C_POWER, C_RA, C_REL, C_TAU1, C_THRUST, C_TORQUE, C_XDOT)
 from fowtsim.wind.field import SampleWork, WindField, WindGrid, sample_field, sample_work
 from fowtsim.model.choices import WIND_SIGNALS
@@ -59,6 +61,8 @@ class RotorWork(NamedTuple):
     hub_sample: SampleWork
     wind_shaft: np.ndarray    # (N_r, N_theta, 3) relative inflow in the shaft frame [m/s]
     hub: np.ndarray           # (6,) hub loads Fx, Fy, Fz, Mx, My, Mz, shaft frame, about the apex [N, N m]
+    azimuth: np.ndarray       # (3,) rotor azimuth of blade 1 [rad], the time [s] and rotor speed [rad/s] it was set at
+    root: np.ndarray          # (6,) aerodynamic root moments in-plane, out-of-plane of blades 1-3 [N m]
 
 
 class RotorArrays(NamedTuple):
@@ -92,7 +96,7 @@ def rotor_arrays(disk: RotorDisk, wind: WindField, shaft_body: np.ndarray, apex_
                                  geometry.apex_body.reshape(3, 1).copy(), np.zeros(3), geometry.shaft_body.copy(),
                                  np.empty((3, 3)))
     work = RotorWork(np.empty((n_pts, 3)), sample_work(n_pts), np.empty((1, 3)), sample_work(1),
-                     np.empty((disk.n_radial, disk.n_azimuth, 3)), np.zeros(6))
+                     np.empty((disk.n_radial, disk.n_azimuth, 3)), np.zeros(6), np.zeros(3), np.full(6, np.nan))
     return RotorArrays(wind.grid(), disk.arrays(), BemtState.empty(disk).memory(), disk.inflow_state(), geometry,
                        kinematics, work)
 
@@ -130,13 +134,27 @@ def rotor_aero_step(t, omega, pitch, warm, rotor):
                 wind_shaft[i, j, k] = rot[0, k] * wx + rot[1, k] * wy + rot[2, k] * wz
             p += 1
     disk_loads_kernel(t, wind_shaft, omega, pitch, rotor.disk, rotor.memory, rotor.inflow, warm, work.hub)
+    # the rotor azimuth (trapezoidal in the rotor speed; restarted at 0 with a cold solve)
+    az = work.azimuth
+    if not warm:
+        az[0] = 0.0
+        az[1] = t
+        az[2] = omega
+    elif t > az[1]:
+        az[0] = (az[0] + 0.5 * (t - az[1]) * (omega + az[2])) % (2.0 * math.pi)
+        az[1] = t
+        az[2] = omega
+    sectors = rotor.memory.sectors if rotor.inflow.mode == MODE_QUASI_STEADY else rotor.inflow.sectors
+    blade_root_aero(az[0], rotor.disk, sectors, work.root)
     return work.hub_wind[0, 0], ra
 
 
 @njit
-def record_rotor(k, omega, pitch, torque, efficiency, gear, hub, hh, ra, xdot, tau1, rec):
-    """Row k of the rotor record (:data:`fowtsim.sim.state.ROTOR_CHANNELS` columns, SI);
-    ``tau1`` the dynamic inflow's time constant (NaN when quasi-steady)."""
+def record_rotor(k, omega, pitch, torque, efficiency, gear, work, hh, ra, xdot, tau1, rec):
+    """Row k of the rotor record (:data:`fowtsim.sim.state.ROTOR_CHANNELS` columns, SI)
+    from the rotor's work arrays ``work`` (:class:`RotorWork`: hub loads, azimuth, root
+    moments); ``tau1`` the dynamic inflow's time constant (NaN when quasi-steady)."""
+    hub = work.hub
     rec[k, C_OMEGA] = omega
     rec[k, C_PITCH] = pitch
     rec[k, C_TORQUE] = torque
@@ -152,6 +170,9 @@ def record_rotor(k, omega, pitch, torque, efficiency, gear, hub, hh, ra, xdot, t
     rec[k, C_HUB_FZ] = hub[2]
     rec[k, C_HUB_MY] = hub[4]
     rec[k, C_HUB_MZ] = hub[5]
+    rec[k, C_AZIMUTH] = work.azimuth[0]
+    for i in range(6):
+        rec[k, C_ROOT_MXC1 + i] = work.root[i]
 
 
 @njit

@@ -57,8 +57,9 @@ def fairlead_channels(n_lines: int) -> tuple[Channel, ...]:
 
 # columns of the rotor record (both turbine loops fill the same layout)
 (C_OMEGA, C_PITCH, C_TORQUE, C_POWER, C_THRUST, C_AERO_TORQUE, C_HH, C_RA, C_WIND_OP, C_XDOT,
- C_REL, C_TAU1, C_HUB_FY, C_HUB_FZ, C_HUB_MY, C_HUB_MZ) = range(16)
-N_ROTOR_RECORD = 16
+ C_REL, C_TAU1, C_HUB_FY, C_HUB_FZ, C_HUB_MY, C_HUB_MZ, C_AZIMUTH, C_ROOT_MXC1) = range(18)
+# C_ROOT_MXC1 .. + 5: aerodynamic root moments in-plane, out-of-plane of blades 1, 2, 3
+N_ROTOR_RECORD = C_ROOT_MXC1 + 6
 # the aerodynamic hub loads (shaft frame, about the apex) in the rotor record
 HUB_COLUMNS = (C_THRUST, C_HUB_FY, C_HUB_FZ, C_AERO_TORQUE, C_HUB_MY, C_HUB_MZ)
 ROTOR_CHANNELS = (
@@ -104,7 +105,8 @@ STRUCTURAL_CHANNELS = tuple(
     Channel("LSShftFxa", "kN", "low-speed shaft thrust: aerodynamic, weight and inertia of the rotor", -1, 1e-3),
     Channel("RotThrust", "kN", "low-speed shaft thrust (ElastoDyn's RotThrust = LSShftFxa)", -1, 1e-3),
     Channel("NcIMUTAxs", "m/s^2", "nacelle accelerometer acceleration along the shaft", -1),
-)
+) + tuple(Channel(f"Root{axis}c{b}", "kN m", f"blade {b} root {kind} moment, coned frame (rigid blade)", -1, 1e-3)
+          for b in (1, 2, 3) for axis, kind in (("Mx", "in-plane"), ("My", "out-of-plane")))
 PLATFORM_ACCELERATION_CHANNELS = (
     Channel("PtfmTAxt", "m/s^2", "platform surge acceleration, platform axes", 0),
     Channel("PtfmTAyt", "m/s^2", "platform sway acceleration, platform axes", 1),

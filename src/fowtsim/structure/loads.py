@@ -27,6 +27,7 @@ masses are done once, as the mass, first moment and inertia tensor about each cu
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -177,3 +178,56 @@ def structural_loads(structure: TurbineStructure, motion: Motion, rotor: RotorLo
     out["LSShftFxa"] = shaft_force @ e_s
     out["NcIMUTAxs"] = point_acceleration(body, structure.imu_position) @ e_s
     return out
+
+
+def blade_frames(shaft_body: np.ndarray, cone: float, azimuth: np.ndarray) -> np.ndarray:
+    """(n, 3, 3) coned blade frames (ElastoDyn's x_c, y_c, z_c) in the platform frame, as
+    columns: the coned surface's normal e_n, against the blade's motion -e_t, and the coned
+    pitch axis e_s (right-handed) of a blade at ``azimuth`` (n,) [rad] from the upward
+    position."""
+    c, s = np.cos(azimuth), np.sin(azimuth)
+    zero = np.zeros_like(azimuth)
+    e_r = np.stack([zero, -s, c], axis=1)
+    e_t = np.stack([zero, -c, -s], axis=1)   # e_x x e_r
+    e_x = np.stack([np.ones_like(azimuth), zero, zero], axis=1)
+    cg, sg = math.cos(cone), math.sin(cone)
+    e_n = cg * e_x + sg * e_r
+    e_s = cg * e_r - sg * e_x
+    shaft_frame = np.stack([e_n, -e_t, e_s], axis=2)  # (n, 3, 3) in shaft axes
+    return np.einsum("ij,njk->nik", shaft_body, shaft_frame)
+
+
+def blade_root_loads(blade: PointMasses, hub_radius: float, cone: float, motion: Motion, azimuth: np.ndarray,
+                     rotor_speed: np.ndarray, rotor_acceleration: np.ndarray, aero_root: np.ndarray,
+                     shaft_body: np.ndarray, apex_body: np.ndarray,
+                     gravity: float = GRAVITY) -> tuple[np.ndarray, np.ndarray]:
+    """In-plane and out-of-plane root moments (ElastoDyn's RootMxc, RootMyc) [N m], each
+    (n,), of a rigid blade at ``azimuth``: its aerodynamic ones ``aero_root`` (n, 2) and
+    the gravity and inertia of its mass ``blade`` (positions in the coned blade frame
+    x_c, y_c, z_c from the root), the blade turning with the rotor
+    (Omega, Omega') on the moving platform.
+
+    The blade is a rigid body whose angular velocity is w + Omega e_s and angular
+    acceleration alpha + Omega' e_s + w x Omega e_s (e_s the shaft axis); its root, at the
+    hub radius on the coned pitch axis, accelerates with the apex plus the rotation about
+    it; the loads follow from :func:`cut_loads` in the blade's axes."""
+    rot = motion.rotation
+    frames_body = blade_frames(shaft_body, cone, azimuth)            # blade axes in the platform frame
+    frames = np.einsum("nij,njk->nik", rot, frames_body)             # ... in inertial axes
+    to_blade = lambda x: np.einsum("nji,nj->ni", frames, x)  # noqa: E731
+    e_shaft = np.einsum("nij,j->ni", rot, shaft_body[:, 0])
+    w_p, a_p = motion.angular_velocity, motion.angular_acceleration
+    w_b = w_p + rotor_speed[:, None] * e_shaft
+    alpha_b = a_p + rotor_acceleration[:, None] * e_shaft + np.cross(w_p, rotor_speed[:, None] * e_shaft)
+    apex = np.einsum("nij,j->ni", rot, apex_body)
+    a_apex = motion.acceleration + np.cross(a_p, apex) + np.cross(w_p, np.cross(w_p, apex))
+    rho = hub_radius * frames[:, :, 2]                               # apex -> root, inertial
+    a_root = a_apex + np.cross(alpha_b, rho) + np.cross(w_b, np.cross(w_b, rho))
+    g = np.broadcast_to(np.array([0.0, 0.0, -gravity]), a_root.shape)
+    body = BodyMotion(to_blade(g), to_blade(a_root), to_blade(w_b), to_blade(alpha_b))
+    props = mass_properties(blade, np.zeros(3))
+    n = azimuth.size
+    # aerodynamic: about x_c the in-plane moment, about y_c the out-of-plane one
+    moment = np.column_stack([aero_root[:, 0], aero_root[:, 1], np.zeros(n)])
+    _, m = cut_loads(body, props, np.zeros((n, 3)), moment)
+    return m[:, 0], m[:, 1]
