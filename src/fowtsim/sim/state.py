@@ -106,7 +106,8 @@ STRUCTURAL_CHANNELS = tuple(
     Channel("RotThrust", "kN", "low-speed shaft thrust (ElastoDyn's RotThrust = LSShftFxa)", -1, 1e-3),
     Channel("NcIMUTAxs", "m/s^2", "nacelle accelerometer acceleration along the shaft", -1),
 ) + tuple(Channel(f"Root{axis}c{b}", "kN m", f"blade {b} root {kind} moment, coned frame (rigid blade)", -1, 1e-3)
-          for b in (1, 2, 3) for axis, kind in (("Mx", "in-plane"), ("My", "out-of-plane")))
+          for b in (1, 2, 3) for axis, kind in (("Mx", "in-plane"), ("My", "out-of-plane"))) + (
+    Channel("RootMyb1", "kN m", "blade 1 root flapwise moment, pitched frame (rigid blade)", -1, 1e-3),)
 PLATFORM_ACCELERATION_CHANNELS = (
     Channel("PtfmTAxt", "m/s^2", "platform surge acceleration, platform axes", 0),
     Channel("PtfmTAyt", "m/s^2", "platform sway acceleration, platform axes", 1),

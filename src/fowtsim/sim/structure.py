@@ -8,7 +8,7 @@ import numpy as np
 
 from fowtsim.model.turbine import Turbine
 from fowtsim.model.structure import PointMasses
-from fowtsim.sim.state import (C_AERO_TORQUE, C_AZIMUTH, C_OMEGA, C_ROOT_MXC1, C_TORQUE, HUB_COLUMNS,
+from fowtsim.sim.state import (C_AERO_TORQUE, C_AZIMUTH, C_OMEGA, C_PITCH, C_ROOT_MXC1, C_TORQUE, HUB_COLUMNS,
                                STRUCTURAL_CHANNELS)
 from fowtsim.structure.loads import (RotorLoadsSeries, blade_root_loads, platform_motion, rotation_matrices,
                                      structural_loads)
@@ -62,5 +62,9 @@ def structural_channels(turbine: Turbine, q: np.ndarray, v: np.ndarray, a: np.nd
         else:
             mx = my = np.full(q.shape[0], np.nan)
         loads[f"RootMxc{b + 1}"], loads[f"RootMyc{b + 1}"] = mx, my
+    # the pitched frame: pitch to feather turns it by -beta about z_c (the leading edge into
+    # the wind), so y_b = sin(beta) x_c + cos(beta) y_c
+    beta = rotor_record[:, C_PITCH]
+    loads["RootMyb1"] = np.sin(beta) * loads["RootMxc1"] + np.cos(beta) * loads["RootMyc1"]
     return {c.name: (("time",), loads[c.name] * c.scale, {"units": c.units, "long_name": c.long_name})
             for c in STRUCTURAL_CHANNELS}
