@@ -31,7 +31,8 @@ With x = w_int - k w_qs the first filter needs no derivative of its input:
 
 Integration over a step h: exact for an input linear in time between its values at the
 two ends of the step and for tau1 frozen at its value at the step's start (AeroDyn's
-finite-difference form, Eqs. 1.21 and 1.25 of its DBEMT theory: the same solution). This holds for any h / tau, so tau -> 0 gives the quasi-steady solution
+finite-difference form, Eqs. 1.21 and 1.25 of its DBEMT theory: the same solution).
+This holds for any h / tau, so tau -> 0 gives the quasi-steady solution
 exactly, and the only error is the input's curvature within a step: relative
 (omega h)^2 / 12, 4e-6 at the wave frequency for h = 0.025 s. The state starts at the
 steady solution (w = w_qs, x = (1 - k) w_qs).

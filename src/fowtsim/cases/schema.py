@@ -30,8 +30,9 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from fowtsim.cases.units import Angle, Force, Length, Moment, Speed, Time
 from fowtsim.io.errors import InputFileError
-from fowtsim.model.choices import (BLADE_GEOMETRIES, CONTROL_STRATEGIES, INFLOW_MODELS, DRAG_MODELS, HYDRO_DATABASES, MASS_PRESETS, MOORING_MODELS,
-                                   TURBULENCE_CLASSES, WAVE_KINDS, WIND_KINDS, WIND_SIGNALS)
+from fowtsim.model.choices import (BLADE_GEOMETRIES, CONTROL_STRATEGIES, DRAG_MODELS, HYDRO_DATABASES, INFLOW_MODELS,
+                                   MASS_PRESETS, MOORING_MODELS, TURBULENCE_CLASSES, WAVE_KINDS, WIND_KINDS,
+                                   WIND_SIGNALS)
 
 
 class _Strict(BaseModel):

@@ -403,7 +403,8 @@ class FloatingTurbine:
         channels = rotor_channels(ROTOR_CHANNELS, self.disk.inflow.model == "dynamic")
         ds = ds.assign(channel_variables(channels, rec.rotor, n_done + 1))
         rows = n_done + 1
-        ds = ds.assign(channel_variables(PLATFORM_ACCELERATION_CHANNELS, body_accelerations(rec.y[:rows], rec.acc[:rows])))
+        accelerations = body_accelerations(rec.y[:rows], rec.acc[:rows])
+        ds = ds.assign(channel_variables(PLATFORM_ACCELERATION_CHANNELS, accelerations))
         if self.turbine.structure is not None:
             ds = ds.assign(structural_channels(self.turbine, rec.y[:rows, :6], rec.y[:rows, 6:12], rec.acc[:rows],
                                                rec.rotor[:rows], self.ramp[:rows], self.rotor.shaft_body,

@@ -25,8 +25,8 @@ from fowtsim.errors import ModelError
 from fowtsim.aero.dynamic_inflow import InflowState
 from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY
 from fowtsim.aero.rotor import BemtMemory, BemtState, DiskArrays, RotorDisk, blade_root_aero, disk_loads_kernel
-from fowtsim.sim.state import (C_AERO_TORQUE, C_AZIMUTH, C_ROOT_MXC1, C_HH, C_HUB_FY, C_HUB_FZ, C_HUB_MY, C_HUB_MZ, C_OMEGA, C_PITCH,
-                               C_POWER, C_RA, C_REL, C_TAU1, C_THRUST, C_TORQUE, C_XDOT)
+from fowtsim.sim.state import (C_AERO_TORQUE, C_AZIMUTH, C_HH, C_HUB_FY, C_HUB_FZ, C_HUB_MY, C_HUB_MZ, C_OMEGA,
+                               C_PITCH, C_POWER, C_RA, C_REL, C_ROOT_MXC1, C_TAU1, C_THRUST, C_TORQUE, C_XDOT)
 from fowtsim.wind.field import SampleWork, WindField, WindGrid, sample_field, sample_work
 from fowtsim.model.choices import WIND_SIGNALS
 
