@@ -220,8 +220,9 @@ def sweep(sweep_file: Path, out_dir: Path, workers: int, serial: bool, scheduler
           dry_run: bool) -> None:
     """Run a sweep file (a base case, linked rows and a matrix of overrides: DLC tables,
     parameter studies) on Dask or serially. Each case writes its own files; cases already
-    done in the output folder are skipped, so a stopped sweep resumes. Writes
-    sweep_summary.csv (one row per case)."""
+    done in the output folder are skipped, so a stopped sweep resumes (results stored under
+    a case's name with other settings are refused, not reused). Writes sweep_summary.csv
+    (one row per case)."""
     from fowtsim.cases.sweep import _done, load_sweep, run_sweep
 
     try:

@@ -90,6 +90,12 @@ def test_dask_sweep_writes_each_case_resumes_and_records_failures(tmp_path):
     # asked to retry, only the failed case runs again (and fails again)
     retry = run_sweep(cases, out, serial=True, retry_failed=True)
     assert list(retry.failed) == ["tiny_none_fx5e+07_duration4000_modified"] and len(retry.skipped) == 2
+    # the sweep file edited since (same case names, another duration): its results are not
+    # taken for the new cases' (issue 16)
+    path.write_text(path.read_text().replace("duration: 20 s", "duration: 30 s"))
+    _, edited = load_sweep(path)
+    with pytest.raises(InputFileError, match="different case under the name tiny_mean9_modified: duration"):
+        run_sweep(edited, out, serial=True)
 
 
 def test_sweep_command_dry_run_and_serial_run(tmp_path):

@@ -151,6 +151,45 @@ def _done(out: Path, name: str, retry_failed: bool = False) -> bool:
     return finished or (not retry_failed and (out / f"{name}_failed.json").is_file())
 
 
+def _stored_case(out: Path, name: str) -> str | None:
+    """The case (as JSON) whose results the folder holds under ``name``, if it says."""
+    nc = out / f"{name}.nc"
+    if nc.is_file():
+        import xarray as xr
+
+        with xr.open_dataset(nc) as ds:
+            return ds.attrs.get("case_json")
+    failed = out / f"{name}_failed.json"
+    if failed.is_file():
+        return json.loads(failed.read_text()).get("case_json")
+    return None
+
+
+def _first_difference(a: Any, b: Any, path: str = "") -> tuple[str, Any, Any] | None:
+    if isinstance(a, dict) and isinstance(b, dict):
+        for key in sorted(set(a) | set(b)):
+            found = _first_difference(a.get(key), b.get(key), f"{path}.{key}" if path else key)
+            if found:
+                return found
+        return None
+    return None if a == b else (path, a, b)
+
+
+def check_same_case(out: Path, c: SweepCase) -> None:
+    """Refuse to resume over results of a different case stored under the same name (a
+    sweep file edited since, or another sweep in the same folder): they would be taken
+    for this case's."""
+    stored = _stored_case(out, c.name)
+    if stored is None:
+        return
+    found = _first_difference(json.loads(c.case.model_dump_json()), json.loads(stored))
+    if found:
+        key, want, have = found
+        raise InputFileError(out, f"holds results of a different case under the name {c.name}: {key} is "
+                                  f"{have!r} there and {want!r} in this sweep; give the sweep another --out "
+                                  f"folder, or delete {c.name}.* there to run it again", key)
+
+
 def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
     """Run one validated case (as JSON) into ``out_dir``; a worker's task. Returns
     {"case", "status", "message"}; a failure is written to ``<name>_failed.json``."""
@@ -165,7 +204,8 @@ def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
         failed.unlink(missing_ok=True)  # a retried case that now runs is no longer failed
         return {"case": case.name, "status": "ok", "message": ""}
     except Exception as exc:  # noqa: BLE001 - a sweep records every failure and goes on
-        record = {"case": case.name, "status": "failed", "message": f"{type(exc).__name__}: {exc}"}
+        record = {"case": case.name, "status": "failed", "message": f"{type(exc).__name__}: {exc}",
+                  "case_json": case.model_dump_json()}
         with atomic_path(failed) as tmp:
             Path(tmp).write_text(json.dumps(record, indent=1))
         return record
@@ -214,6 +254,7 @@ def run_sweep(cases: list[SweepCase], out_dir: str | Path, *, workers: int = 2, 
     todo = []
     for c in cases:
         if _done(out, c.name, retry_failed):
+            check_same_case(out, c)
             result.skipped.append(c.name)
         else:
             todo.append(c)
