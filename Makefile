@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 OUT    ?= results
 
-.PHONY: run test bench clean
+.PHONY: run test bench reproduce clean
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -26,6 +26,10 @@ test: $(VENV)/.installed
 	$(VENV)/bin/lint-imports
 	$(PY) -m pyflakes src tests benchmarks examples
 	$(PY) -m pytest -q
+
+# every study of the paper and the report (results/reproduce/report.html); resumable
+reproduce: $(VENV)/.installed
+	$(VENV)/bin/fowtsim reproduce --out $(OUT)/reproduce
 
 bench: $(VENV)/.installed
 	$(PY) benchmarks/bench_bemt.py

@@ -391,10 +391,6 @@ def control(turbine_name, plot_gains, pitch_omega, pitch_zeta, torque_omega, tor
         click.echo(f"wrote {f}")
 
 
-if __name__ == "__main__":  # pragma: no cover
-    main()
-
-
 @main.command()
 @click.argument("folder", type=click.Path(file_okay=False, path_type=Path))
 @click.option("--start", type=float, default=None,
@@ -432,3 +428,48 @@ def loads(folder: Path, start, steel_m, composite_m, iec_class, out_dir, no_plot
         click.echo(f"left out {len(report.skipped)} failed runs: {', '.join(report.skipped)}")
     for f in report.files:
         click.echo(f"wrote {f}")
+
+
+@main.command()
+@click.option("--study", "studies", multiple=True,
+              help="A study to run (repeatable): steady, fixed, gains, still-water, imposed-motion, regular-waves, "
+                   "table5, dlc16, table6, steady-vs-turbulent, stability, openfast; default all.")
+@click.option("--quick", is_flag=True, help="Shortened durations and thinned sweeps (minutes, not the paper's conditions).")
+@click.option("--workers", default=2, show_default=True, type=click.IntRange(1, 256),
+              help="Dask worker processes on this machine (one thread each); 1 runs in this process.")
+@click.option("--scheduler", default=None, help="Address of a running Dask scheduler to use instead.")
+@click.option("--openfast-dir", type=click.Path(file_okay=False, path_type=Path), default=None,
+              help="OpenFAST outputs (caseX-stats_last300.json, caseX-key_channels.csv.gz) for the openfast study.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
+              default=Path("results/reproduce"), show_default=True, help="Output folder (resumed if it has results).")
+@click.option("--markdown-copy", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              help="Also write the Markdown report (without figure links) here, e.g. docs/paper-comparison.md.")
+def reproduce(studies, quick, workers, scheduler, openfast_dir, out_dir, markdown_copy) -> None:
+    """Every study of the paper in one command: runs their cases (resumable: a stopped
+    run picks up where it stopped), then writes OUT/report.html (one file, figures
+    embedded), OUT/report.md and OUT/report.json: the paper's printed values beside ours
+    and each of its claims with a verdict (holds / does not hold / not comparable)."""
+    from fowtsim.cases.reproduce import reproduce as run_reproduce
+
+    def progress(label: str, done: int, total: int) -> None:
+        click.echo(f"{label}: {done}/{total} cases", err=True)
+
+    try:
+        report, files = run_reproduce(out_dir, studies or ("all",), quick=quick, workers=workers,
+                                      scheduler=scheduler, openfast_dir=openfast_dir,
+                                      markdown_copy=markdown_copy, progress=progress)
+    except _USER_ERRORS as exc:
+        _fail(exc)
+    for s in report.studies:
+        counts = ", ".join(f"{v} {k}" for k, v in s.cases.items())
+        click.echo(f"{s.name:<20} {s.wall_time_s:8.1f} s  {counts}")
+    click.echo(f"{'claim':<100} verdict")
+    for s, c in report.claims:
+        click.echo(f"{(s.name + ': ' + c.text)[:99]:<100} {c.verdict}")
+    click.echo(f"wall time {report.wall_time_s / 60:.1f} min")
+    for f in files:
+        click.echo(f"wrote {f}")
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

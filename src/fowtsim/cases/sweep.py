@@ -190,6 +190,21 @@ def check_same_case(out: Path, c: SweepCase) -> None:
                                   f"folder, or delete {c.name}.* there to run it again", key)
 
 
+RESULT_SUFFIXES = (".nc", "_statistics.csv", "_failed.json", "_failed.nc", ".png")
+
+
+def discard_if_changed(out: Path, c: SweepCase) -> bool:
+    """Delete the results stored under ``c.name`` if they are of a different case (for a
+    folder whose runs one program owns and defines, as ``fowtsim reproduce`` does: a case
+    it now defines otherwise runs again instead of being refused). True if deleted."""
+    stored = _stored_case(out, c.name)
+    if stored is None or _first_difference(json.loads(c.case.model_dump_json()), json.loads(stored)) is None:
+        return False
+    for suffix in RESULT_SUFFIXES:
+        (out / f"{c.name}{suffix}").unlink(missing_ok=True)
+    return True
+
+
 def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
     """Run one validated case (as JSON) into ``out_dir``; a worker's task. Returns
     {"case", "status", "message"}; a failure is written to ``<name>_failed.json``."""

@@ -10,11 +10,22 @@ from pathlib import Path
 from typing import Iterator, Mapping, Sequence
 
 
+def _current_umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+_UMASK = _current_umask()
+
+
 @contextmanager
 def atomic_path(path: str | Path) -> Iterator[Path]:
     """Yield a temporary path next to ``path``; move it onto ``path`` only on success.
 
-    An interrupted or failed write leaves any earlier ``path`` untouched.
+    An interrupted or failed write leaves any earlier ``path`` untouched. The file gets
+    the mode an ordinary new file would (0666 less the umask), not the temporary file's
+    private 0600, so results can be shared as any other file.
     """
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
@@ -23,6 +34,7 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
     tmp_path = Path(tmp)
     try:
         yield tmp_path
+        os.chmod(tmp_path, 0o666 & ~_UMASK)
         os.replace(tmp_path, target)
     finally:
         if tmp_path.exists():

@@ -7,6 +7,8 @@ block; hub and generator masses are read when the file carries ``elastic_propert
 
 from __future__ import annotations
 
+import copy
+import functools
 import logging
 from pathlib import Path
 from typing import Any
@@ -24,12 +26,22 @@ _RPM = np.pi / 30.0
 
 
 def read_windio_yaml(path: str | Path) -> dict:
-    """The windIO file as a plain dict (windIO's own YAML loader)."""
+    """The windIO file as a plain dict (windIO's own YAML loader). Parsed once per
+    process while the file is unchanged (its size and modification time): the IEA 15 MW
+    file takes ruamel about 4 s, which every case of a sweep would otherwise pay again.
+    Each call gets its own copy."""
     p = require_file(path, "windIO turbine file")
+    st = p.stat()
+    return copy.deepcopy(_parsed_windio(str(p.resolve()), st.st_size, st.st_mtime_ns))
+
+
+@functools.lru_cache(maxsize=8)
+def _parsed_windio(path: str, size: int, mtime_ns: int) -> dict:
     import windIO
 
+    p = Path(path)
     try:
-        data = windIO.load_yaml(str(p))
+        data = windIO.load_yaml(path)
     except Exception as exc:  # ruamel raises many types for malformed YAML
         raise InputFileError(p, f"not a readable YAML file ({type(exc).__name__}: {exc})") from None
     if not isinstance(data, dict) or "components" not in data:
