@@ -14,7 +14,8 @@ from fowtsim.control.strategies import PaperController, strategy
 from fowtsim.io.turbines import umaine_semi_dir
 from fowtsim.io.turbsim import read_bts
 from fowtsim.wind.field import WindField, steady_field
-from fowtsim.wind.turbulence import TurbulenceSpec, generate_turbulence
+from fowtsim.wind.cache import cached_turbulence
+from fowtsim.wind.turbulence import TurbulenceSpec
 
 
 def build_wind(w: Wind, duration: float, dt: float, hub_height: float, source: Path | None) -> WindField:
@@ -23,7 +24,7 @@ def build_wind(w: Wind, duration: float, dt: float, hub_height: float, source: P
     if w.kind == "steady":
         return steady_field(w.mean, hub_height, w.shear, duration=1.0, dt=1.0)
     if w.kind == "turbulent":
-        return generate_turbulence(TurbulenceSpec(
+        return cached_turbulence(TurbulenceSpec(
             mean_speed=w.mean, duration=duration + dt, dt=dt, seed=w.seed,
             turbulence_class=w.turbulence_class, turbulence_intensity=w.ti, hub_height=hub_height,
             shear_exponent=w.shear))

@@ -32,6 +32,10 @@ from fowtsim.model.choices import TURBULENCE_CLASSES
 
 log = logging.getLogger(__name__)
 
+# Bump when a change of this module changes the fields it generates: cached fields of the
+# older generator are then never reused (fowtsim.wind.cache).
+GENERATOR_VERSION = 1
+
 
 
 def iec_length_scale(hub_height: float) -> float:
