@@ -206,34 +206,46 @@ def generate_turbulence(spec: TurbulenceSpec, progress: Callable[[int, int], Non
 
     for k in range(3):
         amplitude = np.sqrt(2.0 * spectra[k] * df)
-        phases = np.exp(1j * rng.uniform(0.0, 2 * np.pi, (n_freq, n_pts)))
+        # the unit phasors e^{i theta} as their real and imaginary parts: np.exp(1j theta)
+        # gives these same numbers, at twice the time and a complex temporary
+        theta = rng.uniform(0.0, 2 * np.pi, (n_freq, n_pts))
+        cos_theta, sin_theta = np.cos(theta), np.sin(theta)
+        del theta
         spectrum = np.zeros((n_freq + 1, n_pts), complex)
         if k == 0 and n_pts > 1:
             log.info("u: %d of %d frequencies coherent, %d Cholesky factors", n_coherent, n_freq, len(bands))
             matrix = np.empty_like(distance)
             for band in bands:
-                k_mid = np.sqrt(kappa[band[0]] * kappa[band[-1]])
+                lo, hi = int(band[0]), int(band[-1]) + 1  # consecutive frequencies: slices, not copies
+                k_mid = np.sqrt(kappa[lo] * kappa[hi - 1])
                 np.multiply(distance, -k_mid, out=matrix)
                 np.exp(matrix, out=matrix)
-                factor_t = cholesky(matrix, lower=False, overwrite_a=True, check_finite=False)  # = L^T
-                block = phases[band]
+                # the matrix is symmetric, so its transpose (a Fortran-ordered view) is the same
+                # matrix in LAPACK's own layout: no copy before the factorisation
+                factor_t = cholesky(matrix.T, lower=False, overwrite_a=True, check_finite=False)  # = L^T
                 # two real products: a complex-by-real product would cast the factor to complex
-                spectrum[band + 1] = (block.real @ factor_t + 1j * (block.imag @ factor_t)) * amplitude[band, None]
+                target_rows = spectrum[lo + 1:hi + 1]
+                target_rows.real = (cos_theta[lo:hi] @ factor_t) * amplitude[lo:hi, None]
+                target_rows.imag = (sin_theta[lo:hi] @ factor_t) * amplitude[lo:hi, None]
                 steps_done += 1
                 if progress is not None and steps_done % 20 == 0:
                     progress(steps_done, steps_total)
-            rest = np.arange(n_coherent, n_freq)
-            spectrum[rest + 1] = phases[rest] * amplitude[rest, None]
+            first = n_coherent  # the incoherent rest
         else:
-            spectrum[1:] = phases * amplitude[:, None]
-        series = np.fft.irfft(spectrum, n=nt, axis=0) * (nt / 2.0)  # Re sum_m A_m e^{2 pi i m n / N}
+            first = 0
+        spectrum.real[first + 1:] = cos_theta[first:] * amplitude[first:, None]
+        spectrum.imag[first + 1:] = sin_theta[first:] * amplitude[first:, None]
+        del cos_theta, sin_theta
+        series = np.fft.irfft(spectrum, n=nt, axis=0)
+        del spectrum
+        series *= nt / 2.0  # Re sum_m A_m e^{2 pi i m n / N}
         if spec.scaling == "hub":
             hub = _hub_series(series, y, z, spec.hub_height)
             target = np.sqrt(spectra[k].sum() * df)
             if hub.std() > 0:
                 series *= target / hub.std()
         out[..., k] = series.reshape(nt, spec.n_z, spec.n_y)
-        del spectrum, series, phases
+        del series
         steps_done += 1
         if progress is not None:
             progress(steps_done, steps_total)
