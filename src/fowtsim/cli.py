@@ -11,7 +11,8 @@ import click
 import numpy as np
 
 from fowtsim.errors import FowtsimError
-from fowtsim.model.choices import DOF_NAMES, DRAG_MODELS, MASS_PRESETS, MOORING_MODELS, TURBULENCE_CLASSES
+from fowtsim.model.choices import (DOF_NAMES, DRAG_MODELS, MASS_PRESETS, MAX_MEAN_WIND_SPEED, MOORING_MODELS,
+                                   TURBULENCE_CLASSES)
 from fowtsim.io.turbines import DEFAULT_TURBINE, MissingDependencyError
 
 # an error fowtsim raises on purpose is the user's to read; anything else is a bug and shows its traceback
@@ -223,7 +224,7 @@ def sweep(sweep_file: Path, out_dir: Path, workers: int, serial: bool, scheduler
     done in the output folder are skipped, so a stopped sweep resumes (results stored under
     a case's name with other settings are refused, not reused). Writes sweep_summary.csv
     (one row per case)."""
-    from fowtsim.cases.sweep import _done, load_sweep, run_sweep
+    from fowtsim.cases.sweep import case_state, load_sweep, run_sweep
 
     try:
         spec, cases = load_sweep(sweep_file)
@@ -231,17 +232,24 @@ def sweep(sweep_file: Path, out_dir: Path, workers: int, serial: bool, scheduler
         _fail(exc)
     if dry_run:
         for c in cases:
-            state = "done" if _done(out_dir, c.name) else "to run"
-            click.echo(f"{c.name:<50} {state:>7}  {c.values}")
+            click.echo(f"{c.name:<50} {case_state(out_dir, c.name):>7}  {c.values}")
         click.echo(f"{len(cases)} cases")
         return
     with _progress(spec.name) as progress:
-        result = run_sweep(cases, out_dir, workers=workers, serial=serial, scheduler=scheduler,
-                           retry_failed=retry_failed, progress=progress)
-    click.echo(f"{len(result.ran)} ran, {len(result.skipped)} already done, {len(result.failed)} failed")
-    for name, message in result.failed.items():
+        try:
+            result = run_sweep(cases, out_dir, workers=workers, serial=serial, scheduler=scheduler,
+                               retry_failed=retry_failed, progress=progress)
+        except _USER_ERRORS as exc:
+            _fail(exc)
+    failed = {**result.failed_before, **result.failed}
+    click.echo(f"{len(result.ran)} ran, {len(result.skipped)} already done, {len(failed)} failed"
+               + (f" ({len(result.failed_before)} in an earlier run: --retry-failed runs them again)"
+                  if result.failed_before else ""))
+    for name, message in failed.items():
         click.echo(f"  {name}: {message}")
     click.echo(f"wrote {result.summary}")
+    if failed:
+        sys.exit(1)
 
 
 def _numbers(text: str, option: str) -> list[float]:
@@ -318,14 +326,16 @@ def _print_statistics(name: str, result) -> None:
 
 
 @main.command()
-@click.option("--mean", "mean_speed", required=True, type=float, help="Mean hub-height wind speed [m/s].")
+@click.option("--mean", "mean_speed", required=True,
+              type=click.FloatRange(min=0.0, max=MAX_MEAN_WIND_SPEED, min_open=True),
+              help="Mean hub-height wind speed [m/s], at most the IEC class I reference speed 50 m/s.")
 @click.option("--ti", "turbulence_intensity", type=float, default=None,
               help="Turbulence intensity sigma_u / V [-] (overrides --class).")
 @click.option("--class", "turbulence_class", type=click.Choice(list(TURBULENCE_CLASSES)), default="B",
               show_default=True, help="IEC normal turbulence model class.")
 @click.option("--duration", default=600.0, show_default=True, type=float, help="Field duration [s].")
 @click.option("--dt", default=0.05, show_default=True, type=float, help="Time step [s].")
-@click.option("--seed", default=1, show_default=True, type=int, help="Random seed.")
+@click.option("--seed", default=1, show_default=True, type=click.IntRange(min=0), help="Random seed.")
 @click.option("--shear", "shear_exponent", default=0.14, show_default=True, type=float,
               help="Power-law shear exponent of the mean wind.")
 @click.option("--hub-height", default=150.0, show_default=True, type=float, help="Hub height [m].")

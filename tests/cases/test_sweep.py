@@ -85,7 +85,8 @@ def test_dask_sweep_writes_each_case_resumes_and_records_failures(tmp_path):
         assert np.array_equal(run.PtfmPitch.values, ok.PtfmPitch.values)
     stamp = (out / "tiny_mean9_modified.nc").stat().st_mtime_ns
     again = run_sweep(cases, out, serial=True)
-    assert again.ran == [] and len(again.skipped) == 3
+    assert again.ran == [] and len(again.skipped) == 2
+    assert list(again.failed_before) == ["tiny_none_fx5e+07_duration4000_modified"]  # failed, not "done"
     assert (out / "tiny_mean9_modified.nc").stat().st_mtime_ns == stamp
     # asked to retry, only the failed case runs again (and fails again)
     retry = run_sweep(cases, out, serial=True, retry_failed=True)

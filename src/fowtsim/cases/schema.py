@@ -29,14 +29,15 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from fowtsim.cases.units import Angle, Force, Length, Moment, Speed, Time
-from fowtsim.io.errors import InputFileError
+from fowtsim.io.errors import InputFileError, require_file
 from fowtsim.model.choices import (BLADE_GEOMETRIES, CONTROL_STRATEGIES, DRAG_MODELS, HYDRO_DATABASES, INFLOW_MODELS,
-                                   MASS_PRESETS, MOORING_MODELS, TURBULENCE_CLASSES, WAVE_KINDS, WIND_KINDS,
-                                   WIND_SIGNALS)
+                                   MASS_PRESETS, MAX_MEAN_WIND_SPEED, MOORING_MODELS, TURBULENCE_CLASSES, WAVE_KINDS,
+                                   WIND_KINDS, WIND_SIGNALS)
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # a non-finite number (.inf, .nan) is never a meaningful setting: refused where read
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 class Waves(_Strict):
@@ -49,7 +50,7 @@ class Waves(_Strict):
     tp: Time | None = Field(None, description="spectral peak period [s]")
     gamma: float = Field(2.75, ge=1.0, le=10.0, description="JONSWAP peakedness [-]")
     heading: Angle = Field(0.0, description="direction the waves travel to [deg], 0 = +x")
-    seed: int = Field(1, description="random seed of the phases")
+    seed: int = Field(1, ge=0, description="random seed of the phases (numpy takes 0 and up)")
     phase: Angle = Field(0.0, description="regular wave phase at the origin [deg]")
     ramp: Time = Field(0.0, ge=0.0, description="time over which the waves are ramped in [s]")
 
@@ -185,15 +186,17 @@ class Wind(_Strict):
     """Steady (uniform or sheared), IEC turbulent, or a TurbSim .bts file."""
 
     kind: Literal[WIND_KINDS] = Field("steady", description="wind field")
-    mean: Speed | None = Field(None, description="mean hub-height wind speed [m/s]")
+    mean: Speed | None = Field(None, le=MAX_MEAN_WIND_SPEED,
+                               description="mean hub-height wind speed [m/s], at most the IEC class I reference "
+                                           "speed: an operating turbine's schedule ends at cut-out, far below")
     ti: float | None = Field(None, ge=0.0, le=1.0, description="turbulence intensity [-] (overrides class)")
     turbulence_class: Literal[tuple(TURBULENCE_CLASSES)] = Field("B", alias="class",
                                                             description="IEC NTM turbulence class")
     shear: float = Field(0.14, ge=-1.0, le=1.0, description="power-law shear exponent")
-    seed: int = Field(1, description="random seed of the turbulence")
+    seed: int = Field(1, ge=0, description="random seed of the turbulence (numpy takes 0 and up)")
     file: str | None = Field(None, description="TurbSim .bts file for kind = bts")
 
-    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True, allow_inf_nan=False)
 
     @model_validator(mode="after")
     def _complete(self) -> Wind:
@@ -367,11 +370,14 @@ def parse_case(data: dict, source: str | Path | None = None) -> PlatformCase | F
 
 def load_case(path: str | Path) -> PlatformCase | FixedTurbineCase | FloatingTurbineCase:
     """Read and validate a YAML case file."""
-    p = Path(path)
-    if not p.is_file():
-        raise InputFileError(p, "case file not found")
+    p = require_file(path, "case file")
     try:
-        data = yaml.safe_load(p.read_text())
+        data = yaml.safe_load(p.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as exc:
+        raise InputFileError(p, f"not a text (UTF-8) file: byte {exc.start} is 0x{exc.object[exc.start]:02x}") from None
     except yaml.YAMLError as exc:
         raise InputFileError(p, f"not valid YAML: {exc}") from None
-    return parse_case(data or {}, p)
+    if data is None:
+        raise InputFileError(p, "is empty: a case file names at least its kind (platform, fixed-turbine, "
+                                "floating-turbine)")
+    return parse_case(data, p)

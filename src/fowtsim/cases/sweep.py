@@ -23,13 +23,15 @@ from __future__ import annotations
 
 import copy
 import csv
+import datetime as _dt
 import itertools
 import json
 import logging
 import os
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Iterator
 
 import yaml
 from pydantic import Field, ValidationError
@@ -60,8 +62,9 @@ class SweepCase:
 class SweepResult:
     cases: list[SweepCase]
     ran: list[str] = field(default_factory=list)
-    skipped: list[str] = field(default_factory=list)
-    failed: dict[str, str] = field(default_factory=dict)
+    skipped: list[str] = field(default_factory=list)  # finished before: not run again
+    failed: dict[str, str] = field(default_factory=dict)  # failed in this run
+    failed_before: dict[str, str] = field(default_factory=dict)  # failed in an earlier run, not retried
     summary: Path | None = None
 
 
@@ -144,6 +147,50 @@ def expand_sweep(sweep: Sweep, source: Path | None = None) -> list[SweepCase]:
 
 def _text(path: Path | None) -> str | None:
     return str(Path(path).resolve()) if path is not None else None
+
+
+def case_state(out: Path, name: str) -> str:
+    """``done``, ``failed`` (it has a ``_failed.json``) or ``to run``."""
+    if (out / f"{name}.nc").is_file() and (out / f"{name}_statistics.csv").is_file():
+        return "done"
+    return "failed" if (out / f"{name}_failed.json").is_file() else "to run"
+
+
+def _failure_message(out: Path, name: str) -> str:
+    try:
+        return json.loads((out / f"{name}_failed.json").read_text()).get("message", "")
+    except (OSError, ValueError):
+        return "(its _failed.json cannot be read)"
+
+
+@contextmanager
+def folder_lock(out: Path) -> Iterator[None]:
+    """Hold ``out``'s sweep lock (``.fowtsim-sweep.lock``) while a sweep runs into it: a
+    second sweep into the same folder is refused, naming the holder, instead of running
+    the same cases beside the first and mixing their results. The operating system drops
+    the lock with the process, so a killed sweep leaves no stale lock."""
+    import fcntl
+    import socket
+
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / ".fowtsim-sweep.lock"
+    fh = open(path, "a+")
+    try:
+        try:
+            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            fh.seek(0)
+            holder = fh.read().strip() or "another process"
+            raise InputFileError(out, f"another sweep is running into this folder ({holder}): wait for it to "
+                                      "finish, or give this one another --out") from None
+        fh.seek(0)
+        fh.truncate()
+        started = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+        fh.write(f"pid {os.getpid()} on {socket.gethostname()}, since {started}\n")
+        fh.flush()
+        yield
+    finally:
+        fh.close()
 
 
 def _done(out: Path, name: str, retry_failed: bool = False) -> bool:
@@ -264,13 +311,21 @@ def run_sweep(cases: list[SweepCase], out_dir: str | Path, *, workers: int = 2, 
     single-threaded processes, or on the Dask scheduler at ``scheduler`` (its workers must
     see ``out_dir``). Failed cases are skipped too unless ``retry_failed``."""
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    with folder_lock(out):
+        return _run_sweep(cases, out, workers=workers, serial=serial, scheduler=scheduler, retry_failed=retry_failed,
+                          progress=progress)
+
+
+def _run_sweep(cases, out: Path, *, workers, serial, scheduler, retry_failed, progress) -> SweepResult:
     result = SweepResult(cases)
     todo = []
     for c in cases:
         if _done(out, c.name, retry_failed):
             check_same_case(out, c)
-            result.skipped.append(c.name)
+            if case_state(out, c.name) == "failed":
+                result.failed_before[c.name] = _failure_message(out, c.name)
+            else:
+                result.skipped.append(c.name)
         else:
             todo.append(c)
     total, finished = len(todo), 0

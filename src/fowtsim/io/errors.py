@@ -25,6 +25,8 @@ class InputFileError(InputError):
 def require_file(path: str | Path, what: str) -> Path:
     """Return ``path`` as a Path, or raise InputFileError naming ``what`` if it is absent."""
     p = Path(path)
+    if p.is_dir():
+        raise InputFileError(p, f"is a folder, not a {what}")
     if not p.is_file():
         raise InputFileError(p, f"{what} not found")
     return p

@@ -30,3 +30,7 @@ CONTROL_STRATEGIES = (*PAPER_STRATEGIES, "rosco", "python")
 BLADE_GEOMETRIES = ("straight", "curved")
 # the rotor's induction: quasi-steady BEMT (the paper), or Øye's dynamic inflow (fowtsim.aero.dynamic_inflow)
 INFLOW_MODELS = ("quasi-steady", "dynamic")
+
+# IEC 61400-1 class I reference wind speed V_ref [m/s]: no operating condition of any class
+# lies above it (cut-out is 25 m/s for the IEA 15 MW); a larger mean wind is a typing error
+MAX_MEAN_WIND_SPEED = 50.0

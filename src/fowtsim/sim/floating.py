@@ -475,8 +475,17 @@ def harmonic_motion(dof: str, amplitude: float, frequency: float, n_steps: int, 
     """
     if dof not in DOF_NAMES:
         raise ModelError(f"dof must be one of {DOF_NAMES}, got {dof!r}")
-    if not frequency > 0:
-        raise ModelError(f"frequency must be positive, got {frequency}")
+    if not (np.isfinite(frequency) and frequency > 0):
+        raise ModelError(f"frequency must be positive and finite, got {frequency}")
+    if not (np.isfinite(amplitude) and amplitude >= 0):
+        raise ModelError(f"amplitude must be finite and not negative (a phase is not an amplitude), got {amplitude}")
+    if not (np.isfinite(dt) and dt > 0):
+        raise ModelError(f"dt must be positive and finite, got {dt}")
+    if int(n_steps) != n_steps or n_steps < 1:
+        raise ModelError(f"n_steps must be a whole number of steps, at least 1, got {n_steps}")
+    if not (np.isfinite(ramp_cycles) and ramp_cycles >= 0) or not np.isfinite(about_height):
+        raise ModelError(f"ramp_cycles must be finite and not negative and about_height finite, got {ramp_cycles} "
+                         f"and {about_height}")
     k = DOF_NAMES.index(dof)
     t = np.arange(n_steps + 1) * dt
     w = 2 * np.pi * frequency
@@ -518,6 +527,10 @@ def imposed_motion(turbine: Turbine, disk: RotorDisk, wind: WindField, controlle
     v = np.ascontiguousarray(v, float)
     if q.shape != v.shape or q.ndim != 2 or q.shape[1] != 6:
         raise ModelError(f"q and v must both have shape (n + 1, 6), got {q.shape} and {v.shape}")
+    if q.shape[0] < 2 or not (np.isfinite(q).all() and np.isfinite(v).all()):
+        raise ModelError("q and v need at least two finite rows (the start and one step)")
+    if not (np.isfinite(dt) and dt > 0):
+        raise ModelError(f"dt must be positive and finite, got {dt}")
     n_steps = q.shape[0] - 1
     rotor = RotorOnPlatform(turbine, disk, wind)
     rec_rotor = np.full((n_steps + 1, N_ROTOR_RECORD), np.nan)

@@ -1,0 +1,168 @@
+"""Bad input named, never a wrong result that looks finished (issue 16; behaviour): case
+files that are binary, empty or hold non-finite numbers, negative seeds, impossible wind
+speeds, a folder given as a file, harmonic motions that mean nothing, sweeps with failed
+cases (exit status, 'failed' on re-run and in --dry-run) and two sweeps into one folder."""
+
+from __future__ import annotations
+
+import json
+import multiprocessing as mp
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from click.testing import CliRunner
+
+from fowtsim.cases.schema import load_case
+from fowtsim.cases.sweep import SweepCase, expand_sweep, folder_lock, run_sweep, Sweep
+from fowtsim.cli import main
+from fowtsim.errors import ModelError
+from fowtsim.io.errors import InputFileError
+from fowtsim.io.turbsim import read_bts
+from fowtsim.sim.floating import harmonic_motion
+
+PLATFORM = {"kind": "platform", "name": "p", "duration": "20 s", "dt": "0.1 s",
+            "waves": {"kind": "regular", "height": "2 m", "period": "10 s"}, "output": {"plots": False}}
+
+
+def _write(tmp_path: Path, data, name: str = "case.yaml") -> Path:
+    p = tmp_path / name
+    p.write_text(yaml.safe_dump(data))
+    return p
+
+
+def _no_results(folder: Path) -> bool:
+    """Nothing that looks finished (a failed run's partial series is ``NAME_failed.nc``)."""
+    if not folder.exists():
+        return True
+    finished = [p for p in folder.glob("*.nc") if not p.name.endswith("_failed.nc")]
+    return not finished and not any(folder.glob("*_statistics.csv"))
+
+
+def test_a_binary_case_file_is_named_not_a_traceback(tmp_path):
+    p = tmp_path / "garbage.yaml"
+    p.write_bytes(bytes(range(256)) * 4)
+    result = CliRunner().invoke(main, ["run", str(p), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 2
+    assert "garbage.yaml" in result.output and "not a text (UTF-8) file" in result.output
+    assert "Traceback" not in result.output and _no_results(tmp_path / "out")
+
+
+def test_an_empty_case_file_is_an_error_not_a_default_run(tmp_path):
+    p = tmp_path / "empty.yaml"
+    p.write_text("# nothing here\n")
+    with pytest.raises(InputFileError, match="empty.yaml.*is empty"):
+        load_case(p)
+    result = CliRunner().invoke(main, ["run", str(p), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 2 and _no_results(tmp_path / "out")
+
+
+@pytest.mark.parametrize("key, value", [("duration", ".inf"), ("dt", ".nan"), ("initial.pitch", ".nan"),
+                                        ("waves.height", "-.inf")])
+def test_non_finite_numbers_are_refused_naming_the_key(tmp_path, key, value):
+    text = yaml.safe_dump(PLATFORM)
+    data = yaml.safe_load(text)
+    node = data
+    *parents, leaf = key.split(".")
+    for k in parents:
+        node = node.setdefault(k, {})
+    node[leaf] = "@@"
+    p = tmp_path / "case.yaml"
+    p.write_text(yaml.safe_dump(data).replace("'@@'", value))
+    with pytest.raises(InputFileError) as err:
+        load_case(p)
+    assert "case.yaml" in str(err.value) and leaf in str(err.value) and "finite" in str(err.value)
+
+
+@pytest.mark.parametrize("section", ["waves", "wind"])
+def test_a_negative_seed_is_refused_naming_the_key(tmp_path, section):
+    data = {"kind": "floating-turbine", "duration": "10 s",
+            "waves": {"kind": "jonswap", "hs": "2 m", "tp": "10 s", "seed": 1},
+            "wind": {"kind": "turbulent", "mean": "12 m/s", "seed": 1}}
+    data[section]["seed"] = -3
+    with pytest.raises(InputFileError, match=rf"{section}.seed.*greater than or equal to 0"):
+        load_case(_write(tmp_path, data))
+
+
+def test_a_wind_speed_no_turbine_operates_in_is_refused(tmp_path):
+    data = {"kind": "floating-turbine", "duration": "10 s", "wind": {"kind": "steady", "mean": "95 m/s"}}
+    with pytest.raises(InputFileError, match=r"wind.mean.*less than or equal to 50"):
+        load_case(_write(tmp_path, data))
+    result = CliRunner().invoke(main, ["wind", "--mean", "95", "--out", str(tmp_path / "wind")])
+    assert result.exit_code == 2 and "--mean" in result.output and "50" in result.output
+    assert not (tmp_path / "wind").exists()
+
+
+def test_a_folder_given_for_a_bts_file_says_so(tmp_path):
+    folder = tmp_path / "field.bts"
+    folder.mkdir()
+    with pytest.raises(InputFileError, match="field.bts.*is a folder, not a TurbSim .bts file"):
+        read_bts(folder)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"amplitude": -1.0}, "amplitude"), ({"amplitude": float("nan")}, "amplitude"), ({"dt": 0.0}, "dt"),
+    ({"n_steps": -5}, "n_steps"), ({"frequency": float("inf")}, "frequency")])
+def test_a_harmonic_motion_that_means_nothing_is_refused(kwargs, match):
+    args = {"dof": "surge", "amplitude": 1.0, "frequency": 0.1, "n_steps": 100, "dt": 0.05, **kwargs}
+    with pytest.raises(ModelError, match=match):
+        harmonic_motion(**args)
+
+
+def _failing_sweep(tmp_path: Path) -> Path:
+    # no mooring and a 50 MN push: valid, and the platform runs away at run time
+    sweep = {"kind": "sweep", "name": "s", "base": {**PLATFORM, "mooring": {"model": "none"}, "duration": "4000 s",
+                                                     "external_load": {"fx": 5e7}},
+             "rows": [{"waves.height": "1 m"}]}
+    p = tmp_path / "sweep.yaml"
+    p.write_text(yaml.safe_dump(sweep))
+    return p
+
+
+def test_a_sweep_with_a_failed_case_exits_non_zero_and_says_failed_on_rerun(tmp_path):
+    sweep, out = _failing_sweep(tmp_path), tmp_path / "out"
+    first = CliRunner().invoke(main, ["sweep", str(sweep), "--serial", "--out", str(out)])
+    assert first.exit_code == 1, first.output
+    assert "0 ran, 0 already done, 1 failed" in first.output and "unstable at t =" in first.output
+    again = CliRunner().invoke(main, ["sweep", str(sweep), "--serial", "--out", str(out)])
+    assert again.exit_code == 1 and "0 already done, 1 failed (1 in an earlier run" in again.output
+    dry = CliRunner().invoke(main, ["sweep", str(sweep), "--dry-run", "--out", str(out)])
+    assert dry.exit_code == 0 and " failed " in dry.output and " done " not in dry.output
+    assert _no_results(out)
+
+
+def _hold_lock(folder: str, seconds: float) -> None:
+    with folder_lock(Path(folder)):
+        time.sleep(seconds)
+
+
+def test_a_second_sweep_into_a_running_sweeps_folder_is_refused_naming_the_holder(tmp_path):
+    out = tmp_path / "out"
+    holder = mp.get_context("spawn").Process(target=_hold_lock, args=(str(out), 20.0))
+    holder.start()
+    try:
+        deadline = time.time() + 15
+        while time.time() < deadline and not (out / ".fowtsim-sweep.lock").is_file():
+            time.sleep(0.05)
+        time.sleep(0.5)
+        cases = expand_sweep(Sweep(kind="sweep", name="s", base=PLATFORM, rows=[{}]))
+        with pytest.raises(InputFileError, match=rf"another sweep is running into this folder \(pid {holder.pid}"):
+            run_sweep(cases, out, serial=True)
+        assert _no_results(out)
+    finally:
+        holder.kill()
+        holder.join()
+    # the operating system dropped the killed holder's lock: the folder is free again
+    with folder_lock(out):
+        pass
+
+
+def test_the_lock_file_is_not_taken_for_a_result(tmp_path):
+    cases: list[SweepCase] = expand_sweep(Sweep(kind="sweep", name="s", base=PLATFORM, rows=[{}]))
+    result = run_sweep(cases, tmp_path, serial=True)
+    assert result.ran == [cases[0].name]
+    rows = (tmp_path / "sweep_summary.csv").read_text().splitlines()
+    assert len(rows) == 2 and json.dumps(rows).count("ok") == 1
+    assert np.isfinite(float(rows[1].split(",")[-1]))
