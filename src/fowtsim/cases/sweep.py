@@ -347,7 +347,11 @@ def _run_sweep(cases, out: Path, *, workers, serial, scheduler, retry_failed, pr
     elif todo:
         from dask.distributed import Client, LocalCluster, as_completed
 
-        os.environ.setdefault("NUMBA_NUM_THREADS", "1")  # inherited by the worker processes
+        # one thread per worker, BLAS included (inherited by the worker processes): two
+        # workers each running two OpenBLAS threads on two cores made a turbulence field's
+        # Cholesky factors five times slower; the factors are the same either way
+        for var in ("NUMBA_NUM_THREADS", "OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+            os.environ.setdefault(var, "1")
         if not logging.getLogger().isEnabledFor(logging.INFO):
             logging.getLogger("distributed").setLevel(logging.WARNING)
         if scheduler is not None:
