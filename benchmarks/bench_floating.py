@@ -7,7 +7,11 @@ with ``real_time_factor`` and ``loop_s`` (the compiled time loop), ``setup_s`` (
 wind field, waves and hydrodynamics packing) and ``peak_memory_gb``; with
 ``--dynamic-inflow`` the same hour also runs with the rotor's dynamic inflow (issue 12)
 and the line adds ``real_time_factor_dynamic_inflow`` and ``dynamic_inflow_cost`` (the
-loop's time with it over the time without, minus 1).
+loop's time with it over the time without, minus 1). ``end_to_end_s``: the same hour as a
+user runs it, ``fowtsim.simulate`` of ``examples/floating/dlc16_12mps_modified.yaml``
+from the case file to the written NetCDF and statistics, the turbulence generated (the
+wind-field cache off); ``end_to_end_cached_s`` the same with the field from the cache
+(the other cases of a sweep that share it).
 """
 
 from __future__ import annotations
@@ -70,12 +74,37 @@ def main() -> dict:
         result.update(real_time_factor_dynamic_inflow=duration / loop_di, loop_s_dynamic_inflow=loop_di,
                       dynamic_inflow_cost=loop_di / loop_s - 1.0,
                       pitch_std_deg_dynamic_inflow=float(ds_di.PtfmPitch.sel(time=slice(300, None)).std()))
+    result.update(end_to_end())
     print(f"1 h coupled, dt {dt:.4f} s ({steps} steps), {disk.n_radial} x {disk.n_azimuth} disk, "
           f"{result['wave_components']} wave components, {result['drag_strips']} strips: loop {loop_s:.1f} s "
           f"({result['us_per_step']:.0f} us/step, {result['real_time_factor']:.0f}x real time), "
           f"set-up {setup_s:.1f} s, peak memory {peak_gb:.2f} GB")
     print(json.dumps(result))
     return result
+
+
+def end_to_end() -> dict:
+    """Case file to written results, the field generated, then from the cache."""
+    import tempfile
+    from pathlib import Path
+
+    import fowtsim
+
+    case = Path(__file__).resolve().parents[1] / "examples" / "floating" / "dlc16_12mps_modified.yaml"
+    out: dict = {}
+    with tempfile.TemporaryDirectory() as scratch:
+        from fowtsim.wind import cache
+
+        original = cache.cache_dir
+        cache.cache_dir = lambda: Path(scratch) / "wind"  # an empty wind cache, the kernels' as usual
+        try:
+            for key in ("end_to_end_s", "end_to_end_cached_s"):
+                t0 = time.perf_counter()
+                fowtsim.simulate(case, Path(scratch) / "out")
+                out[key] = time.perf_counter() - t0
+        finally:
+            cache.cache_dir = original
+    return out
 
 
 if __name__ == "__main__":
