@@ -6,6 +6,7 @@ cases (exit status, 'failed' on re-run and in --dry-run) and two sweeps into one
 from __future__ import annotations
 
 import json
+import re
 import multiprocessing as mp
 import time
 from pathlib import Path
@@ -166,3 +167,23 @@ def test_the_lock_file_is_not_taken_for_a_result(tmp_path):
     rows = (tmp_path / "sweep_summary.csv").read_text().splitlines()
     assert len(rows) == 2 and json.dumps(rows).count("ok") == 1
     assert np.isfinite(float(rows[1].split(",")[-1]))
+
+
+def test_an_unstable_run_names_the_dof_its_value_and_the_limit(tmp_path):
+    """The runaway platform (no mooring, a 50 MN push) says which DOF left its bound and
+    when, and its partial series carries the failure as attributes."""
+    import xarray as xr
+
+    data = {**PLATFORM, "name": "adrift", "mooring": {"model": "none"}, "duration": "4000 s",
+            "external_load": {"fx": 5e7}}
+    result = CliRunner().invoke(main, ["run", str(_write(tmp_path, data)), "--out", str(tmp_path / "out")])
+    assert result.exit_code != 0
+    message = " ".join(result.output.split())
+    found = re.search(r"unstable at t = ([\d.]+) s: .*beyond the runaway limit: surge \(\|([\d.e+]+)\| > "
+                                    r"2000 m\)", message)
+    assert found, message
+    assert float(found.group(2)) > 2000.0
+    with xr.open_dataset(tmp_path / "out" / "adrift_failed.nc") as ds:
+        assert ds.attrs["status"].startswith("failed: simulation unstable")
+        assert ds.attrs["failure_time_s"] == pytest.approx(float(found.group(1)), abs=1e-3)
+    assert _no_results(tmp_path / "out")

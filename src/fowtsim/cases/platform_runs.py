@@ -58,6 +58,7 @@ def save_partial(exc: SimulationUnstable, out: Path | None, name: str) -> None:
         Path(out).mkdir(parents=True, exist_ok=True)
         # marked, so no later reading takes it for a finished run
         exc.partial.attrs["status"] = f"failed: {exc}"
+        exc.partial.attrs["failure_time_s"] = float(exc.time)
         write_results(exc.partial, Path(out) / f"{name}_failed.nc")
 
 

@@ -46,8 +46,8 @@ from fowtsim.model.turbine import Turbine
 from fowtsim.sim.drivers import platform_dataset, static_equilibrium
 from fowtsim.sim.integrators import AB, abm_predict, push_history
 from fowtsim.sim.platform import (PlatformModel, PlatformState, SimulationUnstable, StepWork, _derivative,
-                                  correct_step, platform_initial_loads, platform_state, platform_status, step_loads,
-                                  step_work, wave_ramp_factor)
+                                  correct_step, describe_state, platform_initial_loads, platform_state,
+                                  platform_status, step_loads, step_work, wave_ramp_factor)
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.rotor import (Drivetrain, body_sector_points, check_wind_signal, record_rotor, rotor_aero_step,
                                rotor_arrays, rotor_platform_loads, rotor_pose)
@@ -363,9 +363,8 @@ class FloatingTurbine:
         what = STATUS_TEXT[status]
         if status == 4 and hasattr(self.controller, "failure_message"):
             what += f" ({self.controller.failure_message()})"
-        raise SimulationUnstable(f"simulation unstable at t = {t:.3f} s: {what}; platform state "
-                                 f"{np.array2string(y[:6], precision=4)}, rotor speed {y[OMEGA]:.4f} rad/s",
-                                 t, y.copy(), step=step)
+        raise SimulationUnstable(f"simulation unstable at t = {t:.3f} s: {what}; {describe_state(y[:6])}; "
+                                 f"rotor speed {y[OMEGA] * 30 / np.pi:.4g} rpm", t, y.copy(), step=step)
 
     def _compiled_loop(self, run: _Run, progress, chunk) -> int:
         model = self.platform

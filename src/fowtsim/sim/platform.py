@@ -20,6 +20,7 @@ import numpy as np
 
 from fowtsim._numerics import njit, rotation_xyz
 from fowtsim.errors import ModelError, SimulationError
+from fowtsim.model.choices import DOF_NAMES
 from fowtsim.hydro.excitation import ExcitationComponents, excitation_force
 from fowtsim.hydro.hydrostatics import additional_matrix_force, hydrostatic_gravity_force
 from fowtsim.hydro.morison import DragStrips, morison_drag_force
@@ -43,6 +44,18 @@ class SimulationUnstable(SimulationError):
         self.state = state
         self.partial = partial
         self.step = step
+
+
+def describe_state(y: np.ndarray) -> str:
+    """The platform's pose, each DOF named with its unit, and which DOF is not finite or
+    beyond its runaway limit (:data:`RUNAWAY`): what an unstable run's message says."""
+    units = ("m", "m", "m", "deg", "deg", "deg")
+    scale = (1.0, 1.0, 1.0, 180 / np.pi, 180 / np.pi, 180 / np.pi)
+    pose = ", ".join(f"{n} {y[k] * scale[k]:.4g} {units[k]}" for k, n in enumerate(DOF_NAMES))
+    beyond = [f"{n} (|{y[k] * scale[k]:.4g}| > {RUNAWAY[k] * scale[k]:.4g} {units[k]})" if np.isfinite(y[k])
+              else f"{n} (not finite)" for k, n in enumerate(DOF_NAMES)
+              if not np.isfinite(y[k]) or abs(y[k]) > RUNAWAY[k]]
+    return f"platform {pose}" + (f"; beyond the runaway limit: {', '.join(beyond)}" if beyond else "")
 
 
 def wave_ramp_factor(t: np.ndarray, ramp: float) -> np.ndarray:
@@ -437,8 +450,7 @@ class PlatformIntegrator:
         if status:
             what = "non-finite or runaway platform state" if status == 1 else "a mooring line failed to converge"
             raise SimulationUnstable(f"simulation unstable at t = {self.time:.3f} s: {what}; "
-                                     f"state = {np.array2string(self.y[:6], precision=4)}",
-                                     self.time, self.y.copy())
+                                     f"{describe_state(self.y[:6])}", self.time, self.y.copy())
 
     def predict(self) -> np.ndarray:
         """The predicted state at the next step (what the corrector will start from);
