@@ -187,3 +187,19 @@ def test_an_unstable_run_names_the_dof_its_value_and_the_limit(tmp_path):
         assert ds.attrs["status"].startswith("failed: simulation unstable")
         assert ds.attrs["failure_time_s"] == pytest.approx(float(found.group(1)), abs=1e-3)
     assert _no_results(tmp_path / "out")
+
+
+def test_a_step_too_coarse_for_the_waves_is_refused_naming_the_limit(tmp_path):
+    data = {**PLATFORM, "dt": "2.5 s", "duration": "100 s"}
+    with pytest.raises(InputFileError, match=r"case.yaml.*dt 2.5 s is coarser than the wave period / 20 = 0.5 s"):
+        load_case(_write(tmp_path, data))
+    load_case(_write(tmp_path, {**data, "dt": "0.5 s"}))  # the limit itself is allowed
+
+
+def test_a_water_depth_the_mooring_does_not_reach_is_refused(tmp_path):
+    data = {**PLATFORM, "water_depth": "25 m"}
+    result = CliRunner().invoke(main, ["run", str(_write(tmp_path, data)), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 2
+    text = " ".join(result.output.split())
+    assert "case.yaml" in text and "water_depth 25 m does not match the mooring" in text and "200 m deep" in text
+    assert _no_results(tmp_path / "out")

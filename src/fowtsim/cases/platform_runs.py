@@ -69,6 +69,15 @@ def build_platform(case: PlatformCase, source: Path | None = None) -> tuple[Plat
         if case.water_depth <= platform.draft:
             raise InputFileError(source, f"water_depth {case.water_depth} m is not below the platform "
                                          f"draft {platform.draft} m", "water_depth")
+        lines = platform.mooring.lines if platform.mooring is not None and case.mooring.model != "none" else ()
+        off = [(i + 1, -line.anchor[2]) for i, line in enumerate(lines)
+               if abs(-line.anchor[2] - case.water_depth) > 0.01 * case.water_depth]
+        if off:
+            k, depth = off[0]
+            where = platform.mooring.source or "the platform's lines"
+            raise InputFileError(source, f"water_depth {case.water_depth:g} m does not match the mooring: line {k}'s "
+                                         f"anchor is on a seabed {depth:g} m deep ({where}); give lines anchored at "
+                                         "this depth, or mooring.model: none", "water_depth")
         platform = platform.replace(water_depth=case.water_depth)
     if case.hydro.database == "capytaine":
         from fowtsim.hydro.capytaine_bridge import solve_platform

@@ -35,6 +35,12 @@ from fowtsim.model.choices import (BLADE_GEOMETRIES, CONTROL_STRATEGIES, DRAG_MO
                                    WIND_KINDS, WIND_SIGNALS)
 
 
+# the coarsest step of a case with waves: 20 per wave period (regular) or peak period
+# (JONSWAP); ABM4 and the wave kinematics sampled at the step lose the loads' amplitude and
+# phase below that (the paper uses 200)
+MIN_STEPS_PER_WAVE_PERIOD = 20
+
+
 class _Strict(BaseModel):
     # a non-finite number (.inf, .nan) is never a meaningful setting: refused where read
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
@@ -151,6 +157,12 @@ class PlatformCase(_Strict):
             raise ValueError(f"water_depth must be > 0 m, got {self.water_depth}")
         if self.dt != "auto" and self.dt > self.duration:
             raise ValueError("dt is longer than the duration")
+        period = self.waves.period_for_step
+        if self.dt != "auto" and period and self.dt > period / MIN_STEPS_PER_WAVE_PERIOD:
+            raise ValueError(f"dt {self.dt:g} s is coarser than the wave period / {MIN_STEPS_PER_WAVE_PERIOD} = "
+                             f"{period / MIN_STEPS_PER_WAVE_PERIOD:.3g} s: fewer steps per period would misrepresent "
+                             "the wave loads and the platform's response (the paper steps at period / 200, which "
+                             "dt: auto gives)")
         return self
 
     @property
