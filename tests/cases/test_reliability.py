@@ -203,3 +203,24 @@ def test_a_water_depth_the_mooring_does_not_reach_is_refused(tmp_path):
     text = " ".join(result.output.split())
     assert "case.yaml" in text and "water_depth 25 m does not match the mooring" in text and "200 m deep" in text
     assert _no_results(tmp_path / "out")
+
+
+@pytest.mark.parametrize("key, value, match", [
+    ("PC_MaxPit", "-0.5", "PC_MinPit: the minimum pitch 0 rad is not below PC_MaxPit -0.5 rad"),
+    ("VS_GenEff", "250.0", "VS_GenEff: generator efficiency in percent must be within 0-100, got 250"),
+    ("VS_RtTq", "-1.0", "VS_RtTq: must be positive, got -1")])
+def test_a_discon_with_impossible_values_is_refused_naming_file_and_key(tmp_path, key, value, match):
+    from fowtsim.io.turbines import umaine_semi_dir
+
+    original = umaine_semi_dir() / "IEA-15-240-RWT-UMaineSemi_DISCON.IN"
+    lines = original.read_text().splitlines()
+    edited = [f"{value}      ! {key}  - edited" if re.match(rf"\S+\s+!\s*{key}\b", line) else line for line in lines]
+    assert edited != lines
+    discon = tmp_path / "bad_DISCON.IN"
+    discon.write_text("\n".join(edited) + "\n")
+    data = {"kind": "floating-turbine", "name": "r", "duration": "10 s", "wind": {"kind": "steady", "mean": "12 m/s"},
+            "control": {"strategy": "rosco", "discon": str(discon)}, "output": {"plots": False}}
+    result = CliRunner().invoke(main, ["run", str(_write(tmp_path, data)), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 2, result.output
+    assert "bad_DISCON.IN" in result.output and match in " ".join(result.output.split())
+    assert _no_results(tmp_path / "out")

@@ -11,6 +11,8 @@ from fowtsim.aero.dynamic_inflow import DynamicInflow
 from fowtsim.cases.schema import Control, Rotor as RotorOptions, Wind, strategy_overrides
 from fowtsim.control.schedule import ControlError
 from fowtsim.control.strategies import PaperController, strategy
+from fowtsim.io.errors import require_file
+from fowtsim.io.openfast import check_discon
 from fowtsim.io.turbines import umaine_semi_dir
 from fowtsim.io.turbsim import read_bts
 from fowtsim.wind.field import WindField, steady_field
@@ -65,6 +67,7 @@ def build_controller(c: Control, dt: float, turbine, schedule, source: Path | No
         discon = Path(c.discon) if c.discon else umaine_semi_dir() / "IEA-15-240-RWT-UMaineSemi_DISCON.IN"
         if c.discon and not discon.is_absolute() and source is not None:
             discon = Path(source).parent / discon
+        check_discon(require_file(discon, "DISCON.IN (control.discon)"))
         return RoscoController(discon, dt, turbine.drivetrain.gearbox_ratio,
                                turbine.drivetrain.generator_efficiency)
     if c.strategy == "python":

@@ -175,9 +175,37 @@ def _afnames(f: KeyValueFile) -> list[Path]:
     return names
 
 
-def read_discon_limits(path: str | Path) -> tuple[OperatingLimits, float]:
-    """Rated values and actuator limits from a ROSCO DISCON.IN; also the generator efficiency."""
+def check_discon(path: str | Path) -> KeyValueFile:
+    """A ROSCO DISCON.IN whose values fowtsim and ROSCO rely on are usable: positive rated
+    power, speed, torque, rates and gearbox ratio, an efficiency within 0-100 %, the
+    minimum pitch below the maximum, the minimum generator speed below the reference
+    speed, the maximum torque not below the rated one. Raises InputFileError naming the
+    file, the key and the value."""
     f = KeyValueFile(path, "DISCON.IN")
+    for key in ("VS_RtPwr", "PC_RefSpd", "VS_RtTq", "VS_MaxTq", "PC_MaxRat", "VS_MaxRat", "VS_TSRopt"):
+        if not f.float(key) > 0:
+            raise InputFileError(f.path, f"must be positive, got {f.float(key):g}", key)
+    if not f.float("WE_GearboxRatio", default=1.0) > 0:
+        raise InputFileError(f.path, "must be positive", "WE_GearboxRatio")
+    if not 0 < f.float("VS_GenEff") <= 100:
+        raise InputFileError(f.path, f"generator efficiency in percent must be within 0-100, got {f.float('VS_GenEff'):g}",
+                             "VS_GenEff")
+    if "PC_MaxPit" in f.values and not f.float("PC_MinPit") < f.float("PC_MaxPit"):
+        raise InputFileError(f.path, f"the minimum pitch {f.float('PC_MinPit'):g} rad is not below PC_MaxPit "
+                                     f"{f.float('PC_MaxPit'):g} rad (reversed limits?)", "PC_MinPit")
+    if not 0 <= f.float("VS_MinOMSpd") < f.float("PC_RefSpd"):
+        raise InputFileError(f.path, f"the minimum generator speed {f.float('VS_MinOMSpd'):g} rad/s is not within "
+                                     f"0 and PC_RefSpd {f.float('PC_RefSpd'):g} rad/s", "VS_MinOMSpd")
+    if f.float("VS_MaxTq") < f.float("VS_RtTq"):
+        raise InputFileError(f.path, f"the maximum torque {f.float('VS_MaxTq'):g} N m is below VS_RtTq "
+                                     f"{f.float('VS_RtTq'):g} N m", "VS_MaxTq")
+    return f
+
+
+def read_discon_limits(path: str | Path) -> tuple[OperatingLimits, float]:
+    """Rated values and actuator limits from a ROSCO DISCON.IN (checked by
+    :func:`check_discon`); also the generator efficiency."""
+    f = check_discon(path)
     gear = f.float("WE_GearboxRatio", default=1.0)
     efficiency = f.float("VS_GenEff") / 100.0
     limits = OperatingLimits(
