@@ -224,3 +224,22 @@ def test_a_discon_with_impossible_values_is_refused_naming_file_and_key(tmp_path
     assert result.exit_code == 2, result.output
     assert "bad_DISCON.IN" in result.output and match in " ".join(result.output.split())
     assert _no_results(tmp_path / "out")
+
+
+@pytest.mark.parametrize("length, match", [
+    ("500.0", r"line 1: the unstretched length 500 m is shorter than the straight anchor-fairlead distance 8\d\d(\.\d+)? m"),
+    ("-850.0", "line 1: the unstretched length must be positive, got -850 m")])
+def test_a_moordyn_line_that_cannot_hang_is_refused_naming_file_line_and_lengths(tmp_path, length, match):
+    from fowtsim.io.moordyn_input import read_moordyn_input
+    from fowtsim.io.turbines import umaine_semi_dir
+
+    text = (umaine_semi_dir() / "IEA-15-240-RWT-UMaineSemi_MoorDyn.dat").read_text().splitlines()
+    start = next(i for i, line in enumerate(text) if "LINES" in line.upper() and "---" in line)
+    row = start + 3  # the header, the units, then line 1
+    fields = text[row].split()
+    fields[4] = length
+    text[row] = "  ".join(fields)
+    path = tmp_path / "short_MoorDyn.dat"
+    path.write_text("\n".join(text) + "\n")
+    with pytest.raises(InputFileError, match=rf"short_MoorDyn.dat: UnstrLen: {match}"):
+        read_moordyn_input(path)

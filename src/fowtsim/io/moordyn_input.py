@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from fowtsim.io.errors import InputFileError, require_file
 from fowtsim.model.platform import MooringLine, MooringLineType, MooringSystem
 
@@ -46,6 +48,11 @@ def _float(path: Path, token: str, what: str) -> float:
         return float(token)
     except ValueError:
         raise InputFileError(path, f"expected a number for {what}, got {token!r}") from None
+
+
+# the most a line may start stretched (straight distance over unstretched length, minus
+# one): taut (TLP) lines work at a fraction of a per cent; steel breaks near 1-2 %
+MAX_PRESTRAIN = 0.01
 
 
 def read_moordyn_input(path: str | Path, water_depth: float | None = None) -> MooringSystem:
@@ -89,7 +96,17 @@ def read_moordyn_input(path: str | Path, water_depth: float | None = None) -> Mo
         if len(fixed) != 1 or len(vessel) != 1:
             raise InputFileError(p, f"line {row[0]} must join one fixed and one vessel point "
                                     f"(got {[e[0] for e in ends]})")
-        lines.append(MooringLine(anchor=fixed[0][1], fairlead=vessel[0][1],
-                                 unstretched_length=_float(p, row[4], "UnstrLen"),
+        length = _float(p, row[4], "UnstrLen")
+        if not length > 0:
+            raise InputFileError(p, f"line {row[0]}: the unstretched length must be positive, got {length:g} m",
+                                 "UnstrLen")
+        span = float(np.linalg.norm(np.subtract(fixed[0][1], vessel[0][1])))
+        if span > (1.0 + MAX_PRESTRAIN) * length:
+            ea = types[row[1]].axial_stiffness
+            raise InputFileError(p, f"line {row[0]}: the unstretched length {length:g} m is shorter than the straight "
+                                    f"anchor-fairlead distance {span:g} m of the platform at rest: the line would "
+                                    f"start stretched by {100 * (span / length - 1):.1f} % ({ea * (span / length - 1) / 1e6:.3g} "
+                                    f"MN at EA {ea:.3g} N), beyond what a mooring line bears", "UnstrLen")
+        lines.append(MooringLine(anchor=fixed[0][1], fairlead=vessel[0][1], unstretched_length=length,
                                  line_type=types[row[1]]))
     return MooringSystem(lines=tuple(lines), water_depth=float(depth), source=str(p))
