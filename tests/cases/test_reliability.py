@@ -243,3 +243,17 @@ def test_a_moordyn_line_that_cannot_hang_is_refused_naming_file_line_and_lengths
     path.write_text("\n".join(text) + "\n")
     with pytest.raises(InputFileError, match=rf"short_MoorDyn.dat: UnstrLen: {match}"):
         read_moordyn_input(path)
+
+
+def test_a_windio_file_that_breaks_windios_schema_is_named_with_the_key(tmp_path):
+    import windIO
+
+    from fowtsim.io.turbines import load_turbine, windio_example
+
+    data = windIO.load_yaml(str(windio_example("IEA-15-240-RWT.yaml")))
+    data["assembly"]["number_of_blades"] = "three"
+    path = tmp_path / "three.yaml"
+    windIO.write_yaml(data, str(path))
+    with pytest.raises(InputFileError, match=r"three.yaml: does not follow windIO's turbine schema: Failed at "
+                                             r"instance path `\$.assembly.number_of_blades`.*'three' is not of type"):
+        load_turbine(path)

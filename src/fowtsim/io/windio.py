@@ -46,7 +46,22 @@ def _parsed_windio(path: str, size: int, mtime_ns: int) -> dict:
         raise InputFileError(p, f"not a readable YAML file ({type(exc).__name__}: {exc})") from None
     if not isinstance(data, dict) or "components" not in data:
         raise InputFileError(p, "not a windIO turbine file (no 'components' block)")
+    _check_schema(p, data)
     return data
+
+
+def _check_schema(path: Path, data: dict) -> None:
+    """windIO's own validator against its turbine schema (extra keys allowed, as windIO's
+    example files carry some); its findings, each with the key's path, as one error."""
+    import jsonschema
+    import windIO
+
+    try:
+        windIO.validate(data, "turbine/turbine_schema", restrictive=False)
+    except jsonschema.exceptions.ValidationError as exc:
+        found = [line.split(": ", 1)[1] for line in exc.message.splitlines() if line.startswith("Error ")]
+        raise InputFileError(path, "does not follow windIO's turbine schema: " + "; ".join(found or [exc.message])) \
+            from None
 
 
 def _get(data: dict, dotted: str, path: Path, default: Any = ...) -> Any:
