@@ -257,3 +257,27 @@ def test_a_windio_file_that_breaks_windios_schema_is_named_with_the_key(tmp_path
     with pytest.raises(InputFileError, match=r"three.yaml: does not follow windIO's turbine schema: Failed at "
                                              r"instance path `\$.assembly.number_of_blades`.*'three' is not of type"):
         load_turbine(path)
+
+
+def test_an_output_folder_that_cannot_be_written_is_named_before_anything_runs(tmp_path):
+    blocker = tmp_path / "results"
+    blocker.write_text("a file where the folder should be\n")
+    result = CliRunner().invoke(main, ["run", str(_write(tmp_path, PLATFORM)), "--out", str(blocker / "run")])
+    assert result.exit_code == 2
+    assert "results/run: output folder is not writable" in result.output and "Traceback" not in result.output
+
+
+def test_a_failed_write_names_the_file_and_leaves_nothing(tmp_path, monkeypatch):
+    import xarray as xr
+
+    from fowtsim.io.results import write_results
+
+    def full_disk(self, path, *args, **kwargs):
+        Path(path).write_bytes(b"half")
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(xr.Dataset, "to_netcdf", full_disk)
+    target = tmp_path / "run.nc"
+    with pytest.raises(InputFileError, match=r"run.nc: cannot write the results: No space left on device"):
+        write_results(xr.Dataset({"x": ("t", np.zeros(3))}), target)
+    assert list(tmp_path.iterdir()) == []

@@ -14,6 +14,10 @@ def simulate(case, out_dir: str | Path | None = None, source: str | Path | None 
         source = Path(case)
         case = load_case(source)
     src = Path(source) if source is not None else None
+    if out_dir is not None:
+        from fowtsim.io.results import check_writable
+
+        check_writable(out_dir)
     if isinstance(case, FloatingTurbineCase):
         from fowtsim.cases.floating_runs import run_floating_case
 

@@ -42,9 +42,28 @@ def write_results(ds: xr.Dataset, path: str | Path) -> Path:
     finished), with the provenance attributes added."""
     ds = ds.copy()
     ds.attrs.update(provenance())
-    with atomic_path(path) as tmp:
-        ds.to_netcdf(tmp, engine="netcdf4")
+    try:
+        with atomic_path(path) as tmp:
+            ds.to_netcdf(tmp, engine="netcdf4")
+    except OSError as exc:  # no space, no permission: named, and no partial file left
+        raise InputFileError(path, f"cannot write the results: {exc.strerror or exc}") from None
+    except RuntimeError as exc:  # netCDF4 reports a failed write (a full disk among others) so
+        raise InputFileError(path, f"cannot write the results (netCDF: {exc}); is the disk full?") from None
     return Path(path)
+
+
+def check_writable(folder: str | Path) -> Path:
+    """Make ``folder`` and check a file can be written in it, before anything runs (a
+    read-only or missing disk found after an hour of simulation loses the hour)."""
+    out = Path(folder)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        with atomic_path(out / ".fowtsim-write-check") as tmp:
+            Path(tmp).write_bytes(b"ok")
+        (out / ".fowtsim-write-check").unlink()
+    except OSError as exc:
+        raise InputFileError(out, f"output folder is not writable: {exc.strerror or exc}") from None
+    return out
 
 
 def _number(text: str):
