@@ -26,6 +26,7 @@ from typing import Callable
 
 import numpy as np
 from scipy.linalg import cholesky
+from threadpoolctl import threadpool_limits
 
 from fowtsim.wind.field import WindField, WindFieldError
 from fowtsim.model.choices import TURBULENCE_CLASSES
@@ -215,6 +216,9 @@ def generate_turbulence(spec: TurbulenceSpec, progress: Callable[[int, int], Non
         if k == 0 and n_pts > 1:
             log.info("u: %d of %d frequencies coherent, %d Cholesky factors", n_coherent, n_freq, len(bands))
             matrix = np.empty_like(distance)
+            # a 441 x 441 factor and product are too small for threads: OpenBLAS's own
+            # (two here) took 6.5 ms a factor against 2.7 on one; the numbers are the same
+            blas = threadpool_limits(limits=1, user_api="blas")
             for band in bands:
                 lo, hi = int(band[0]), int(band[-1]) + 1  # consecutive frequencies: slices, not copies
                 k_mid = np.sqrt(kappa[lo] * kappa[hi - 1])
@@ -225,16 +229,17 @@ def generate_turbulence(spec: TurbulenceSpec, progress: Callable[[int, int], Non
                 factor_t = cholesky(matrix.T, lower=False, overwrite_a=True, check_finite=False)  # = L^T
                 # two real products: a complex-by-real product would cast the factor to complex
                 target_rows = spectrum[lo + 1:hi + 1]
-                target_rows.real = (cos_theta[lo:hi] @ factor_t) * amplitude[lo:hi, None]
-                target_rows.imag = (sin_theta[lo:hi] @ factor_t) * amplitude[lo:hi, None]
+                np.multiply(cos_theta[lo:hi] @ factor_t, amplitude[lo:hi, None], out=target_rows.real)
+                np.multiply(sin_theta[lo:hi] @ factor_t, amplitude[lo:hi, None], out=target_rows.imag)
                 steps_done += 1
                 if progress is not None and steps_done % 20 == 0:
                     progress(steps_done, steps_total)
+            blas.restore_original_limits()
             first = n_coherent  # the incoherent rest
         else:
             first = 0
-        spectrum.real[first + 1:] = cos_theta[first:] * amplitude[first:, None]
-        spectrum.imag[first + 1:] = sin_theta[first:] * amplitude[first:, None]
+        np.multiply(cos_theta[first:], amplitude[first:, None], out=spectrum.real[first + 1:])
+        np.multiply(sin_theta[first:], amplitude[first:, None], out=spectrum.imag[first + 1:])
         del cos_theta, sin_theta
         series = np.fft.irfft(spectrum, n=nt, axis=0)
         del spectrum
