@@ -318,9 +318,9 @@ def _print_statistics(name: str, result) -> None:
     for k in range(len(s["channel"])):
         click.echo(f"{s['channel'][k]:<12} {s['units'][k]:>6} {s['mean'][k]:11.4g} {s['std'][k]:10.4g} "
                    f"{s['min'][k]:11.4g} {s['max'][k]:11.4g}")
-    wall = result.dataset.attrs.get("wall_time_s")
+    wall = result.dataset.attrs.get("run_time_s")
     if wall is not None:
-        click.echo(f"wall time {wall} s")
+        click.echo(f"run time {wall:.1f} s")
     for f in result.files:
         click.echo(f"wrote {f}")
 

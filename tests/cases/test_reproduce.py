@@ -63,6 +63,9 @@ def test_quick_report_has_the_papers_values_ours_and_verdicts(quick_report):
         assert f"| {key} |" in md
     studies = json.loads((out / "report.json").read_text())["studies"]
     assert studies["table5"]["cases"]["ran"] == 4 and studies["table5"]["wall_time_s"] > 0
+    # the cases' own run times are kept with them, so a resumed report still says what they cost
+    assert 0 < studies["table5"]["case_time_s"] <= studies["table5"]["wall_time_s"]
+    assert studies["table5"]["cases_untimed"] == 0
     assert "table5" in output and "holds" in output
 
 

@@ -3,6 +3,7 @@ case to results on disk, and the summary of several cases."""
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -33,6 +34,7 @@ def run_fixed_case(case: FixedTurbineCase, out_dir: str | Path | None = None,
                    source: Path | None = None, progress=None) -> FixedRun:
     """Run a bottom-fixed case from the steady operating point of its mean wind speed and
     write ``NAME.nc``, ``NAME_statistics.csv`` and ``NAME.png``."""
+    started = time.perf_counter()  # the run's own wall time, set-up included (run_time_s)
     turbine = load_turbine(case.turbine)
     cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor)
     wind = build_wind(case.wind, case.duration, case.dt, turbine.rotor.hub_height, source)
@@ -54,6 +56,7 @@ def run_fixed_case(case: FixedTurbineCase, out_dir: str | Path | None = None,
         from fowtsim.plots.fixed import plot_fixed_series
 
         return plot_fixed_series(ds, path, case.name)
+    ds.attrs["run_time_s"] = round(time.perf_counter() - started, 3)
     stats, files = finish_run(ds, case, out_dir, plot)
     return FixedRun(case, ds, stats, files)
 

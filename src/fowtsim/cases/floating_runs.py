@@ -7,6 +7,7 @@ series up to the failure as ``<name>_failed.nc`` and never replaces an earlier r
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -73,6 +74,7 @@ def run_floating_case(case: FloatingTurbineCase, out_dir: str | Path | None = No
                       source: Path | None = None, progress=None) -> FloatingRun:
     """Simulate a floating-turbine case; write ``<name>.nc``, ``<name>_statistics.csv``
     and ``<name>.png`` (platform pitch, rotor speed, blade pitch, thrust: Figs. 13, 15)."""
+    started = time.perf_counter()  # the run's own wall time, set-up included (run_time_s)
     sim, op = build_floating(case, source)
     model = sim.platform
     q0, external, meta = run_start(case, sim, op)
@@ -91,6 +93,7 @@ def run_floating_case(case: FloatingTurbineCase, out_dir: str | Path | None = No
         from fowtsim.plots.floating import plot_floating_series
 
         return plot_floating_series(ds, path, f"{case.name}: {model.waves.description}")
+    ds.attrs["run_time_s"] = round(time.perf_counter() - started, 3)
     stats, files = finish_run(ds, case, out, plot)
     return FloatingRun(case, ds, stats, files)
 

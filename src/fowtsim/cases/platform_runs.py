@@ -6,6 +6,7 @@ under a ``*_failed.nc`` name and never replaces results of an earlier good run.
 
 from __future__ import annotations
 
+import time
 import logging
 from dataclasses import dataclass
 from pathlib import Path
@@ -124,6 +125,7 @@ class PlatformRun:
 def run_platform_case(case: PlatformCase, out_dir: str | Path | None = None,
                       source: Path | None = None, progress=None) -> PlatformRun:
     """Simulate a platform case; write ``<name>.nc``, ``<name>_statistics.csv`` and plots."""
+    started = time.perf_counter()  # the run's own wall time, set-up included (run_time_s)
     platform, mass = build_platform(case, source)
     dt = case.time_step
     waves = build_waves(case, platform.water_depth, dt)
@@ -152,6 +154,7 @@ def run_platform_case(case: PlatformCase, out_dir: str | Path | None = None,
         from fowtsim.plots.platform import plot_platform_series
 
         return plot_platform_series(ds, path, f"{case.name}: {waves.description}")
+    ds.attrs["run_time_s"] = round(time.perf_counter() - started, 3)
     stats, files = finish_run(ds, case, out, plot)
     return PlatformRun(ds, stats, files)
 

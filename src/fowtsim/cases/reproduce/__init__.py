@@ -100,6 +100,17 @@ def machine_provenance(workers: int, scheduler: str | None) -> dict[str, str]:
     return out
 
 
+def _run_time(path: Path) -> float | None:
+    """The run time [s] a results file records, if it does."""
+    if not path.is_file():
+        return None
+    import xarray as xr
+
+    with xr.open_dataset(path) as ds:
+        value = ds.attrs.get("run_time_s")
+    return float(value) if value is not None else None
+
+
 def run_study(study: Study, ctx: Context) -> StudyReport:
     """Run a study's cases (resuming), its computations and its analysis."""
     start = time.perf_counter()
@@ -117,6 +128,13 @@ def run_study(study: Study, ctx: Context) -> StudyReport:
         counts["ran"] += len(result.ran) + len(result.failed)
         counts["already done"] += len(result.skipped)
         counts["failed"] += sum((ctx.group_dir(group) / f"{c.name}_failed.json").is_file() for c in cases)
+    for group, cases in study.groups(ctx).items():
+        for c in cases:
+            seconds = _run_time(ctx.group_dir(group) / f"{c.name}.nc")
+            if seconds is None:
+                report.cases_untimed += (ctx.group_dir(group) / f"{c.name}.nc").is_file()
+            else:
+                report.case_time_s += seconds
     study.compute(ctx)
     study.analyse(ctx, report)
     report.cases = {k: v for k, v in counts.items() if v or k == "ran"} if study.groups(ctx) else {}
@@ -140,7 +158,9 @@ def write_report(report: Report, out: Path, markdown_copy: Path | None = None) -
     with atomic_path(out / "report.json") as tmp:
         Path(tmp).write_text(json.dumps({"created_utc": report.created_utc, "quick": report.quick,
                                          "provenance": report.provenance, "wall_time_s": report.wall_time_s,
-                                         "studies": {s.name: {"wall_time_s": s.wall_time_s, "cases": s.cases}
+                                         "studies": {s.name: {"wall_time_s": s.wall_time_s, "cases": s.cases,
+                                                              "case_time_s": s.case_time_s,
+                                                              "cases_untimed": s.cases_untimed}
                                                      for s in report.studies},
                                          "claims": claims}, indent=1))
     files.append(out / "report.json")
