@@ -125,6 +125,7 @@ def test_wind_command_writes_field_series_and_figures(tmp_path):
     for name in ("fig10a_wind_series.png", "spectra.png", "coherence.png"):
         assert (out / name).stat().st_size > 10_000
     bad = CliRunner().invoke(main, ["wind", "--mean", "-5", "--out", str(tmp_path / "bad")])
-    assert bad.exit_code == 2 and "mean wind speed must be positive" in bad.output
+    # refused at the option, with its bounds (positive, at most the IEC class I reference speed)
+    assert bad.exit_code == 2 and "'--mean': -5.0 is not in the range 0.0<x<=50.0" in bad.output
     bad = CliRunner().invoke(main, ["wind", "--mean", "10", "--ti", "1.2", "--out", str(tmp_path / "bad")])
     assert bad.exit_code == 2 and "turbulence intensity" in bad.output
