@@ -73,7 +73,10 @@ def _load(folder: Path, key: str) -> WindField | None:
         return None  # not there, or not whole: generate it again
     if list(u.shape) != meta["shape"] or u.dtype.str != meta["dtype"]:
         return None
-    os.utime(meta_path)  # read now: the last to be evicted
+    try:
+        os.utime(meta_path)  # read now: the last to be evicted
+    except OSError:
+        pass  # a read-only cache still serves its fields
     return WindField(y=np.asarray(meta["y"], float), z=np.asarray(meta["z"], float), dt=float(meta["dt"]), u=u,
                      propagation_speed=float(meta["propagation_speed"]), periodic=bool(meta["periodic"]))
 
