@@ -83,3 +83,41 @@ def test_missing_and_truncated_files_name_the_file(tmp_path):
     (tmp_path / "bad.hst").write_text("3 3 x\n")
     with pytest.raises(InputFileError, match="not numeric"):
         read_wamit_hst(tmp_path / "bad.hst")
+
+
+def _umaine_root():
+    from fowtsim.io.turbines import umaine_semi_dir
+
+    return umaine_semi_dir() / "HydroData" / "IEA-15-240-RWT-UMaineSemi"
+
+
+def _copy_with(tmp_path, suffix: str, edit):
+    import shutil
+
+    root = _umaine_root()
+    for s in (".1", ".3", ".hst"):
+        shutil.copy(root.with_suffix(s), tmp_path / f"semi{s}")
+    path = tmp_path / f"semi{suffix}"
+    path.write_text(edit(path.read_text()))
+    return tmp_path / "semi"
+
+
+@pytest.mark.parametrize("suffix, edit, match", [
+    # cut at a line end: the last period has fewer DOF pairs than the others
+    (".1", lambda t: "".join(t.splitlines(keepends=True)[:-3]), r"semi.1: period 1.25664 s lacks 3 of the entries"),
+    # cut inside a number: it would parse as a shorter number
+    (".1", lambda t: t[:-9], r"semi.1: truncated: the file ends inside a line"),
+    (".3", lambda t: t[:-5], r"semi.3: truncated: the file ends inside a line"),
+    (".3", lambda t: "".join(t.splitlines(keepends=True)[:-2]), r"semi.3: period .* lacks 2 of the entries"),
+    # whole periods gone from the end of the .3: the excitation would be held flat above them
+    (".3", lambda t: "".join(t.splitlines(keepends=True)[:-6 * 37 * 3]), r"semi.3: excitation covers .* truncated"),
+    (".hst", lambda t: t.rstrip("\n")[:-3], r"semi.hst: truncated: the file ends inside a line")])
+def test_a_truncated_wamit_file_is_refused(tmp_path, suffix, edit, match):
+    root = _copy_with(tmp_path, suffix, edit)
+    with pytest.raises(InputFileError, match=match):
+        read_wamit(root, displaced_volume=20206.0)
+
+
+def test_the_umaine_wamit_files_are_whole():
+    db = read_wamit(_umaine_root(), displaced_volume=20206.0)
+    assert db.omega.size == 100 and db.excitation.shape[1:] == (37, 6)

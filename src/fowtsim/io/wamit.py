@@ -25,8 +25,12 @@ _N_ROT = np.array([0, 0, 0, 1, 1, 1])
 
 
 def _numeric_rows(path: Path, min_cols: int, what: str) -> np.ndarray:
+    text = path.read_text(errors="replace")
+    if text.strip() and not text.endswith("\n"):
+        # WAMIT ends every line; a file cut inside a line may still parse (a shortened number)
+        raise InputFileError(path, "truncated: the file ends inside a line (no final line end)")
     rows = []
-    for i, line in enumerate(path.read_text(errors="replace").splitlines()):
+    for i, line in enumerate(text.splitlines()):
         tokens = line.replace("D", "E").split()
         if not tokens:
             continue
@@ -42,6 +46,22 @@ def _numeric_rows(path: Path, min_cols: int, what: str) -> np.ndarray:
         raise InputFileError(path, f"empty {what} file")
     width = max(len(r) for r in rows)
     return np.array([r + [np.nan] * (width - len(r)) for r in rows])
+
+
+def _same_entries(path: Path, groups: dict, what: str) -> None:
+    """Every group (a period, or a period and heading) lists the same entries (DOF pairs or
+    modes) as the others, as WAMIT writes them for a body: a group with fewer is a file cut
+    at a line end (or written incompletely)."""
+    sets = {g: frozenset(v) for g, v in groups.items()}
+    if not sets:
+        return
+    values = list(sets.values())
+    common = max(set(values), key=values.count)
+    for g, entries in sets.items():
+        if entries != common:
+            missing = sorted(common - entries)
+            raise InputFileError(path, f"{what} {g} lacks {len(missing)} of the entries the others have "
+                                       f"(first: {missing[:3]}): truncated or incomplete file?")
 
 
 def _dof_index(path: Path, values: np.ndarray, what: str) -> np.ndarray:
@@ -90,6 +110,10 @@ def read_wamit_1(path: str | Path, ulen: float = 1.0, water_density: float = 102
     finite = period > 0.0
     if np.isnan(rows[finite, 4]).any():
         raise InputFileError(p, "finite-frequency rows need a damping column")
+    pairs: dict = {}
+    for t, ii, jj in zip(period[finite], i[finite], j[finite]):
+        pairs.setdefault(f"{t:g} s", set()).add((int(ii) + 1, int(jj) + 1))
+    _same_entries(p, pairs, "period")
     periods = np.unique(period[finite])[::-1]  # increasing frequency
     omega = 2 * np.pi / periods
     k = np.searchsorted(-periods, -period[finite])
@@ -120,10 +144,14 @@ def read_wamit_3(path: str | Path, ulen: float = 1.0, water_density: float = 102
     filled = np.zeros(x.shape, bool)
     x[k, h, i] = (rows[:, 5] + 1j * rows[:, 6]) * water_density * gravity * ulen ** (2 + _N_ROT[i])
     filled[k, h, i] = True
-    # Modes WAMIT found negligible are simply absent, but a whole (period, heading)
-    # pair missing means a truncated file.
+    # a whole (period, heading) pair missing, or one with fewer modes than the others,
+    # means a truncated file
     if not filled.any(axis=2).all():
         raise InputFileError(p, "excitation missing for some (period, heading) pairs: truncated file?")
+    modes: dict = {}
+    for t, b, m in zip(rows[:, 0], rows[:, 1], i):
+        modes.setdefault(f"{t:g} s, heading {b:g} deg", set()).add(int(m) + 1)
+    _same_entries(p, modes, "period")
     return 2 * np.pi / periods, np.deg2rad(headings), x
 
 
@@ -139,6 +167,12 @@ def read_wamit(root: str | Path, *, displaced_volume: float, center_of_buoyancy=
     root = Path(root)
     omega, a, b, a_inf, a_zero = read_wamit_1(root.with_suffix(".1"), ulen, water_density)
     omega_x, heading, x = read_wamit_3(root.with_suffix(".3"), ulen, water_density, gravity)
+    span = omega_x.min() * (1 - 1e-6), omega_x.max() * (1 + 1e-6)
+    if omega.min() < span[0] or omega.max() > span[1]:
+        # np.interp would hold the end values flat outside: refuse, a .3 cut short shows here
+        raise InputFileError(root.with_suffix(".3"), f"excitation covers {omega_x.min():.4g}-{omega_x.max():.4g} "
+                                                     f"rad/s, the radiation ({root.with_suffix('.1').name}) "
+                                                     f"{omega.min():.4g}-{omega.max():.4g} rad/s: truncated file?")
     if omega_x.size != omega.size or not np.allclose(omega_x, omega, rtol=1e-6):
         # Interpolate the excitation onto the radiation frequencies.
         re = np.stack([np.stack([np.interp(omega, omega_x, x[:, hb, d].real) for d in range(6)], -1)
