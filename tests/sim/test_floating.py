@@ -16,7 +16,7 @@ from fowtsim.control.schedule import CONSTANT_K_BETA
 from fowtsim.control.strategies import PaperController, strategy
 from fowtsim.post.damping import harmonic_damping
 from fowtsim.sim.floating import FloatingTurbine, RotorOnPlatform, harmonic_motion, imposed_motion
-from fowtsim.sim.platform import PlatformModel
+from fowtsim.sim.platform import PlatformModel, SimulationUnstable
 from fowtsim.waves.realisation import WaveRealisation
 from fowtsim.wind.field import steady_field
 
@@ -165,3 +165,20 @@ def test_harmonic_motion_rotates_about_the_given_point():
         np.testing.assert_allclose(q[k, :3] + r @ np.array([0, 0, -10.0]), [0, 0, -10.0], atol=1e-12)
     dq = np.gradient(q[:, 0], 0.1)
     np.testing.assert_allclose(v[5:-5, 0], dq[5:-5], atol=2e-3 * np.abs(v[:, 0]).max())
+
+
+def test_a_non_finite_controller_command_stops_the_run_at_its_step(iea15, volturn, coarse):
+    """A controller whose schedule holds NaN (here: poisoned after it was built) commands
+    a NaN pitch at its first step: the run stops there, saying so (issue 16), instead of
+    writing NaN loads until the platform runs away."""
+    from fowtsim.control.controller import R_PITCH
+
+    cs, schedule, disk = coarse
+    dt = 0.1
+    model = PlatformModel.build(volturn, WaveRealisation.still_water(volturn.water_depth), dt=dt, duration=20.0)
+    op = schedule.operating_point(12.0)
+    controller = PaperController(iea15, cs, strategy("modified"), dt)
+    controller.packed().table[R_PITCH, :] = np.nan
+    sim = FloatingTurbine(iea15, model, disk, steady_field(12.0, iea15.rotor.hub_height), controller)
+    with pytest.raises(SimulationUnstable, match=r"at t = 0.100 s: the controller commanded a non-finite blade pitch"):
+        sim.run(op.rotor_speed, op.pitch, op.generator_torque)

@@ -61,7 +61,8 @@ MAX_ROTOR_SPEED = 10.0  # rad/s: beyond this the rotor has run away
 
 STATUS_TEXT = {1: "non-finite or runaway platform state", 2: "a mooring line failed to converge",
                3: "rotor speed out of range (stalled or run away) or non-finite rotor loads",
-               4: "the controller failed"}
+               4: "the controller failed",
+               5: "the controller commanded a non-finite blade pitch or generator torque"}
 
 
 class Forcing(NamedTuple):
@@ -138,7 +139,8 @@ def _record(k, y, pitch, torque, efficiency, gear, rotor, hh, ra, xdot, rec):
 def floating_loop(first, last, dt, state, forcing, platform, rotor, drive, work, rec, controller, hub_signal_weight):
     """Steps first -> last with a compiled controller in the loop (the paper's
     :class:`ControllerArrays` or ROSCO's :class:`RoscoArrays`: see :mod:`fowtsim.sim.control`).
-    Returns (steps done, status); status 4: the controller failed."""
+    Returns (steps done, status); status 4: the controller failed, 5: it commanded a
+    non-finite pitch or torque."""
     cmd = np.zeros(4)
     y, f_hist = state.y, state.f_hist
     apex_height = rotor.geometry.apex_body[2]
@@ -153,6 +155,8 @@ def floating_loop(first, last, dt, state, forcing, platform, rotor, drive, work,
         if controller_command(controller, (n + 1) * dt, y[OMEGA], signal, xdot, acc[6] + apex_height * acc[10],
                               acc[10], cmd) < 0:
             return n + 1 - first, 4
+        if not (np.isfinite(cmd[0]) and np.isfinite(cmd[1])):
+            return n + 1 - first, 5  # caught where it appears, before the rotor takes it
         rec.rotor[n + 1, C_WIND_OP] = cmd[2]
     return last - first, 0
 
