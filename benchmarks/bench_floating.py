@@ -93,7 +93,7 @@ def end_to_end() -> dict:
     case = Path(__file__).resolve().parents[1] / "examples" / "floating" / "dlc16_12mps_modified.yaml"
     out: dict = {}
     with tempfile.TemporaryDirectory() as scratch:
-        from fowtsim.wind import cache
+        from fowtsim.cases import wind_cache as cache
 
         original = cache.cache_dir
         cache.cache_dir = lambda: Path(scratch) / "wind"  # an empty wind cache, the kernels' as usual

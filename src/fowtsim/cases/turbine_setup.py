@@ -16,7 +16,7 @@ from fowtsim.io.openfast import check_discon
 from fowtsim.io.turbines import umaine_semi_dir
 from fowtsim.io.turbsim import read_bts
 from fowtsim.wind.field import WindField, steady_field
-from fowtsim.wind.cache import cached_turbulence
+from fowtsim.cases.wind_cache import cached_turbulence
 from fowtsim.wind.turbulence import TurbulenceSpec
 
 

@@ -34,7 +34,7 @@ from fowtsim.model.choices import TURBULENCE_CLASSES
 log = logging.getLogger(__name__)
 
 # Bump when a change of this module changes the fields it generates: cached fields of the
-# older generator are then never reused (fowtsim.wind.cache).
+# older generator are then never reused (fowtsim.cases.wind_cache).
 GENERATOR_VERSION = 1
 
 

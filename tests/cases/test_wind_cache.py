@@ -11,7 +11,7 @@ import time
 import numpy as np
 import pytest
 
-from fowtsim.wind import cache
+from fowtsim.cases import wind_cache as cache
 from fowtsim.wind.turbulence import TurbulenceSpec, generate_turbulence
 
 SPEC = TurbulenceSpec(mean_speed=12.0, duration=60.0, dt=0.25, seed=3, n_y=5, n_z=5)

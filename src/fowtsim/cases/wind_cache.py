@@ -24,7 +24,6 @@ import hashlib
 import json
 import logging
 import os
-import tempfile
 from importlib import metadata
 from pathlib import Path
 from typing import Callable
@@ -32,6 +31,7 @@ from typing import Callable
 import numpy as np
 
 from fowtsim._numerics.jit import cache_root
+from fowtsim.io.tables import atomic_path
 from fowtsim.wind.field import WindField
 from fowtsim.wind.turbulence import GENERATOR_VERSION, TurbulenceSpec, generate_turbulence
 
@@ -53,17 +53,6 @@ def field_key(spec: TurbulenceSpec, dtype=np.float32) -> str:
     return hashlib.sha256(json.dumps(what, sort_keys=True).encode()).hexdigest()[:24]
 
 
-def _write_atomic(path: Path, write: Callable[[Path], None]) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    os.close(fd)
-    try:
-        write(Path(tmp))
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-
-
 def _load(folder: Path, key: str) -> WindField | None:
     meta_path, data_path = folder / f"{key}.json", folder / f"{key}.npy"
     try:
@@ -83,15 +72,13 @@ def _load(folder: Path, key: str) -> WindField | None:
 
 def _store(folder: Path, key: str, field: WindField, spec: TurbulenceSpec) -> None:
     folder.mkdir(parents=True, exist_ok=True)
-    def save_velocities(path: Path) -> None:
-        with open(path, "wb") as fh:
-            np.save(fh, np.ascontiguousarray(field.u), allow_pickle=False)
-
-    _write_atomic(folder / f"{key}.npy", save_velocities)
+    with atomic_path(folder / f"{key}.npy") as tmp, open(tmp, "wb") as fh:
+        np.save(fh, np.ascontiguousarray(field.u), allow_pickle=False)
     meta = {"y": field.y.tolist(), "z": field.z.tolist(), "dt": field.dt, "propagation_speed": field.propagation_speed,
             "periodic": field.periodic, "shape": list(field.u.shape), "dtype": field.u.dtype.str,
             "spec": dataclasses.asdict(spec), "generator": GENERATOR_VERSION}
-    _write_atomic(folder / f"{key}.json", lambda p: p.write_text(json.dumps(meta)))
+    with atomic_path(folder / f"{key}.json") as tmp:
+        tmp.write_text(json.dumps(meta))
 
 
 def _evict(folder: Path, keep: str) -> None:
