@@ -281,3 +281,67 @@ def test_a_failed_write_names_the_file_and_leaves_nothing(tmp_path, monkeypatch)
     with pytest.raises(InputFileError, match=r"run.nc: cannot write the results: No space left on device"):
         write_results(xr.Dataset({"x": ("t", np.zeros(3))}), target)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_sweep_killed_mid_case_loses_nothing_and_resumes_without_duplicates(tmp_path):
+    """SIGKILL while a case runs (no handler runs, no file is closed): no case looks
+    finished unless it is, a half-written temporary is never taken for a result, the lock
+    goes with the process, and the resumed sweep runs only what is missing, once."""
+    import csv
+    import signal
+    import subprocess
+    import sys
+
+    sweep = {"kind": "sweep", "name": "k", "base": {**PLATFORM, "duration": "600 s", "dt": "0.05 s"},
+             "rows": [{"waves.height": h} for h in ("1 m", "2 m", "3 m")]}
+    path = tmp_path / "sweep.yaml"
+    path.write_text(yaml.safe_dump(sweep))
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "fowtsim.cli", "sweep", str(path), "--serial", "--out", str(out)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and not list(out.glob("*_statistics.csv")):
+        time.sleep(0.05)  # the first case finished: the second is running now
+    time.sleep(0.3)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert list(out.glob("*_statistics.csv")), "the first case should have finished before the kill"
+    # a write cut by the kill leaves at most a hidden temporary, never a result's name
+    (out / ".k_3 m.nc.tmpcut").write_bytes(b"\x89HDF half")
+    for name in (c.name for c in expand_sweep(Sweep(**sweep))):
+        assert (out / f"{name}.nc").is_file() == (out / f"{name}_statistics.csv").is_file(), name
+    before = {p.name: p.stat().st_mtime_ns for p in out.glob("*.nc")}
+    resumed = CliRunner().invoke(main, ["sweep", str(path), "--serial", "--out", str(out)])
+    assert resumed.exit_code == 0, resumed.output
+    ran = int(resumed.output.split(" ran,")[0].split()[-1])
+    assert ran == 3 - len(before) and f"{len(before)} already done" in resumed.output
+    assert {p.name: p.stat().st_mtime_ns for p in out.glob("*.nc") if p.name in before} == before
+    with open(out / "sweep_summary.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert sorted(r["case"] for r in rows) == sorted(c.name for c in expand_sweep(Sweep(**sweep)))
+    assert all(r["status"] == "ok" for r in rows)
+
+
+def test_a_bottom_fixed_fault_keeps_the_series_up_to_it_marked_failed(tmp_path):
+    """A user's controller that brakes the rotor with ten times the rated torque stalls it:
+    the run stops with the rotor named, and keeps what it computed up to the stall as
+    NAME_failed.nc (as the floating turbine does), nothing that looks finished."""
+    import xarray as xr
+
+    data = {"kind": "fixed-turbine", "name": "brake", "duration": "60 s", "dt": "0.05 s",
+            "rotor": {"n_radial": 10, "n_azimuth": 8}, "wind": {"kind": "steady", "mean": "12 m/s"},
+            "control": {"strategy": "python", "python": "tests.control.test_interface:Recorder",
+                        "parameters": {"pitch_deg": 0.0, "torque": 2.0e8}}, "output": {"plots": False}}
+    result = CliRunner().invoke(main, ["run", str(_write(tmp_path, data)), "--out", str(tmp_path / "out")])
+    assert result.exit_code != 0
+    found = re.search(r"rotor run away, non-finite loads or a non-finite controller command at t = ([\d.]+) s",
+                      " ".join(result.output.split()))
+    assert found, result.output
+    stall = float(found.group(1))
+    assert 0.0 < stall < 60.0
+    with xr.open_dataset(tmp_path / "out" / "brake_failed.nc") as ds:
+        assert ds.attrs["status"].startswith("failed: ") and ds.attrs["case"] == "brake"
+        assert float(ds.time[-1]) == pytest.approx(stall, abs=1e-9)
+        speed = ds.RotSpeed.values
+        assert speed[0] > 7.0 and np.all(np.diff(speed[1:-1]) < 0)  # braked all the way down
+    assert _no_results(tmp_path / "out")

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from fowtsim.cases.platform_runs import finish_run
+from fowtsim.cases.platform_runs import finish_run, save_partial
 from fowtsim.cases.schema import FixedTurbineCase
 from fowtsim.cases.turbine_setup import build_controller, build_wind, initial_operating_point, turbine_schedule
 from fowtsim.errors import ModelError
@@ -18,6 +18,7 @@ from fowtsim.io.errors import InputFileError
 from fowtsim.io.tables import write_csv
 from fowtsim.io.turbines import load_turbine
 from fowtsim.sim.fixed import FixedTurbine
+from fowtsim.sim.platform import SimulationUnstable
 
 SUMMARY_CHANNELS = ("RotSpeed", "BldPitch1", "GenTq", "GenPwr", "RtFldFxh", "Wind1VelX", "RAwind")
 
@@ -47,6 +48,10 @@ def run_fixed_case(case: FixedTurbineCase, out_dir: str | Path | None = None,
     op = initial_operating_point(schedule, turbine, mean)
     try:
         ds = sim.run(case.duration, op.rotor_speed, op.pitch, op.generator_torque)
+    except SimulationUnstable as exc:
+        exc.partial.attrs.update(case=case.name, case_json=case.model_dump_json(), mean_wind_speed=mean)
+        save_partial(exc, Path(out_dir) if out_dir is not None else None, case.name)
+        raise
     finally:
         if hasattr(controller, "close"):
             controller.close()

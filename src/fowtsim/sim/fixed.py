@@ -23,9 +23,9 @@ from fowtsim.aero.dynamic_inflow import inflow_tau1
 from fowtsim.aero.rotor import RotorDisk
 from fowtsim.aero.steady import shaft_to_inertial
 from fowtsim.control.interface import Controller, Measurements, as_controller
-from fowtsim.errors import SimulationError
 from fowtsim.model.turbine import Turbine
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
+from fowtsim.sim.platform import SimulationUnstable
 from fowtsim.sim.rotor import Drivetrain, check_wind_signal, record_rotor, rotor_aero_step, rotor_arrays
 from fowtsim.sim.state import C_WIND_OP, N_ROTOR_RECORD, ROTOR_CHANNELS, channel_variables, rotor_channels
 from fowtsim.sim.structure import structural_channels
@@ -89,7 +89,8 @@ class FixedTurbine:
 
     def run(self, duration: float, rotor_speed: float, pitch: float, torque: float) -> xr.Dataset:
         """Simulate ``duration`` seconds from the given initial rotor speed [rad/s], pitch
-        [rad] and generator torque [N m]. Raises RuntimeError on a runaway rotor.
+        [rad] and generator torque [N m]. Raises :class:`SimulationUnstable` (a
+        SimulationError, with the series up to the failure as ``partial``) on a runaway rotor.
 
         The paper's controller runs inside the compiled loop; any other controller (a
         user's Python object, ROSCO) is stepped from Python with the same aero step.
@@ -105,10 +106,17 @@ class FixedTurbine:
                               self.controller.packed(), out)
         else:
             done = self._python_loop(n_steps, float(rotor_speed), pitch, torque, hub_weight, rotor, out)
-        t = np.arange(n_steps + 1) * self.dt
         if done < n_steps + 1:
-            raise SimulationError(f"rotor run away or non-finite loads at t = {done * self.dt:.2f} s "
-                               f"(rotor speed {out[done, 0]:.4f} rad/s)")
+            # keep the series up to and including the step that failed, marked as failed by
+            # the runner (NAME_failed.nc), as the floating turbine does
+            rows = min(done + 1, n_steps + 1)
+            partial = self._dataset(out[:rows], np.arange(rows) * self.dt)
+            raise SimulationUnstable(f"rotor run away, non-finite loads or a non-finite controller command at "
+                                     f"t = {done * self.dt:.2f} s (rotor speed {out[done, 0] * 30 / np.pi:.4g} rpm)",
+                                     done * self.dt, out[done].copy(), partial=partial, step=done)
+        return self._dataset(out, np.arange(n_steps + 1) * self.dt)
+
+    def _dataset(self, out: np.ndarray, t: np.ndarray) -> xr.Dataset:
         channels = rotor_channels(ROTOR_CHANNELS, self.disk.inflow.model == "dynamic")
         data = channel_variables(channels, out)
         if self.turbine.structure is not None:
