@@ -115,29 +115,31 @@ def run_study(study: Study, ctx: Context) -> StudyReport:
     """Run a study's cases (resuming), its computations and its analysis."""
     start = time.perf_counter()
     report = StudyReport(study.name, study.title, study.paper, study.description)
+    # ran: finished in this run; already done: finished before; failed: now or before
     counts = {"ran": 0, "already done": 0, "failed": 0}
-    for group, cases in study.groups(ctx).items():
-        changed = [c.name for c in cases if discard_if_changed(ctx.group_dir(group), c)]
+    groups = study.groups(ctx)
+    for group, cases in groups.items():
+        folder = ctx.group_dir(group)
+        changed = [c.name for c in cases if discard_if_changed(folder, c)]
         if changed:
             report.notes.append(f"run again, their settings changed since they ran: {', '.join(changed)}")
         report_progress = ctx.progress
         progress = (None if report_progress is None else
                     lambda done, total, g=group: report_progress(f"{study.name}: {g}", done, total))
-        result = run_sweep(cases, ctx.group_dir(group), workers=ctx.workers, serial=ctx.workers <= 1,
-                           scheduler=ctx.scheduler, progress=progress)
-        counts["ran"] += len(result.ran) + len(result.failed)
+        result = run_sweep(cases, folder, workers=ctx.workers, serial=ctx.workers <= 1, scheduler=ctx.scheduler,
+                           progress=progress)
+        counts["ran"] += len(result.ran)
         counts["already done"] += len(result.skipped)
-        counts["failed"] += sum((ctx.group_dir(group) / f"{c.name}_failed.json").is_file() for c in cases)
-    for group, cases in study.groups(ctx).items():
+        counts["failed"] += len(result.failed) + len(result.failed_before)
         for c in cases:
-            seconds = _run_time(ctx.group_dir(group) / f"{c.name}.nc")
+            seconds = _run_time(folder / f"{c.name}.nc")
             if seconds is None:
-                report.cases_untimed += (ctx.group_dir(group) / f"{c.name}.nc").is_file()
+                report.cases_untimed += (folder / f"{c.name}.nc").is_file()
             else:
                 report.case_time_s += seconds
     study.compute(ctx)
     study.analyse(ctx, report)
-    report.cases = {k: v for k, v in counts.items() if v or k == "ran"} if study.groups(ctx) else {}
+    report.cases = {k: v for k, v in counts.items() if v or k == "ran"} if groups else {}
     report.wall_time_s = time.perf_counter() - start
     return report
 
