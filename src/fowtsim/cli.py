@@ -247,8 +247,14 @@ def sweep(sweep_file: Path, out_dir: Path, workers: int, serial: bool, scheduler
                   if result.failed_before else ""))
     for name, message in failed.items():
         click.echo(f"  {name}: {message}")
-    click.echo(f"wrote {result.summary}")
-    if failed:
+    if result.stopped is not None:
+        click.echo(f"stopped: {result.stopped}; {len(result.not_run)} cases not run "
+                   "(free some space and run the same command again to resume)")
+    if result.summary_error is not None:
+        click.echo(f"no summary: {result.summary_error}")
+    else:
+        click.echo(f"wrote {result.summary}")
+    if failed or result.stopped is not None or result.summary_error is not None:
         sys.exit(1)
 
 

@@ -20,7 +20,7 @@ from fowtsim.cases.schema import load_case
 from fowtsim.cases.sweep import SweepCase, expand_sweep, folder_lock, run_sweep, Sweep
 from fowtsim.cli import main
 from fowtsim.errors import ModelError
-from fowtsim.io.errors import InputFileError
+from fowtsim.io.errors import InputFileError, NoSpaceError
 from fowtsim.io.turbsim import read_bts
 from fowtsim.sim.floating import harmonic_motion
 
@@ -278,9 +278,62 @@ def test_a_failed_write_names_the_file_and_leaves_nothing(tmp_path, monkeypatch)
 
     monkeypatch.setattr(xr.Dataset, "to_netcdf", full_disk)
     target = tmp_path / "run.nc"
-    with pytest.raises(InputFileError, match=r"run.nc: cannot write the results: No space left on device"):
+    with pytest.raises(NoSpaceError, match=r"run.nc: cannot write: no space left on the device \(\d+\.\d MB free\)"):
         write_results(xr.Dataset({"x": ("t", np.zeros(3))}), target)
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.fixture
+def small_disk(tmp_path):
+    """A 3 MB tmpfs (needs the right to mount, as root in CI's container has)."""
+    import shutil
+    import subprocess
+
+    folder = tmp_path / "disk"
+    folder.mkdir()
+    if shutil.which("mount") is None:
+        pytest.skip("no mount command to make a small disk with")
+    made = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=3m", "tmpfs", str(folder)], capture_output=True,
+                          text=True)
+    if made.returncode != 0:
+        pytest.skip(f"cannot mount a small tmpfs here: {made.stderr.strip() or made.returncode}")
+    try:
+        yield folder
+    finally:
+        subprocess.run(["umount", str(folder)], capture_output=True)
+
+
+def test_a_sweep_onto_a_full_disk_stops_cleanly_and_resumes(tmp_path, small_disk):
+    """A real full disk (a 3 MB tmpfs; each case's NetCDF is 1.65 MB): the case that
+    cannot keep its results is named with the cause, leaves no result file, the sweep stops
+    instead of running cases it cannot keep, its summary says which ran, failed and were
+    not run, and once there is room the same command finishes the rest and nothing twice."""
+    import csv
+    import subprocess
+
+    sweep = {"kind": "sweep", "name": "k", "base": {**PLATFORM, "duration": "600 s", "dt": "0.05 s"},
+             "rows": [{"waves.height": h} for h in ("1 m", "2 m", "3 m", "4 m")]}
+    path = _write(tmp_path, sweep, "sweep.yaml")
+    out = small_disk / "out"
+    result = CliRunner().invoke(main, ["sweep", str(path), "--serial", "--out", str(out)])
+    assert result.exit_code == 1, result.output
+    assert "Traceback" not in result.output
+    assert "k_2 m.nc: cannot write: no space left on the device" in result.output
+    assert "stopped: no space left for the results" in result.output and "2 cases not run" in result.output
+    names = sorted(p.name for p in out.iterdir())
+    assert names == [".fowtsim-sweep.lock", "k_1 m.nc", "k_1 m_statistics.csv", "k_2 m_failed.json",
+                     "sweep_summary.csv"]  # no half-written file, nothing of the cases not run
+    with open(out / "sweep_summary.csv") as fh:
+        status = [r["status"] for r in csv.DictReader(fh)]
+    assert status[0] == "ok" and status[1].startswith("failed: NoSpaceError") and status[2:] == ["not run"] * 2
+
+    subprocess.run(["mount", "-o", "remount,size=16m", str(small_disk)], check=True)
+    again = CliRunner().invoke(main, ["sweep", str(path), "--serial", "--out", str(out)])
+    assert again.exit_code == 0, again.output
+    assert "3 ran, 1 already done, 0 failed" in again.output
+    with open(out / "sweep_summary.csv") as fh:
+        assert [r["status"] for r in csv.DictReader(fh)] == ["ok"] * 4
+    assert not list(out.glob("*_failed.json")) and not list(out.glob(".k_*"))
 
 
 def test_a_sweep_killed_mid_case_loses_nothing_and_resumes_without_duplicates(tmp_path):

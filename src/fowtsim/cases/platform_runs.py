@@ -16,7 +16,7 @@ import xarray as xr
 
 from fowtsim.cases.schema import PlatformCase
 from fowtsim.errors import ModelError
-from fowtsim.io.errors import InputFileError
+from fowtsim.io.errors import InputFileError, write_error
 from fowtsim.io.results import write_results
 from fowtsim.io.platforms import DEFAULT_PLATFORM, load_platform, paper_table1_mass
 from fowtsim.io.tables import write_csv
@@ -36,11 +36,22 @@ DECAY_DEFAULTS = {"surge": (10.0, 1500.0), "sway": (10.0, 1500.0), "heave": (3.0
 
 def write_run_files(ds: xr.Dataset, stats: dict, out: Path, name: str, plot=None) -> list[Path]:
     """``<name>.nc``, ``<name>_statistics.csv`` and, when ``plot(path)`` is given,
-    ``<name>.png`` in ``out``, each written atomically."""
+    ``<name>.png`` in ``out``, each written atomically. If one cannot be written (a full
+    disk, a refused permission) the ones written before it are removed too, so a run that
+    failed to keep its results leaves none that look finished; the error names the file."""
     out.mkdir(parents=True, exist_ok=True)
-    files = [write_results(ds, out / f"{name}.nc"), write_csv(stats, out / f"{name}_statistics.csv")]
+    writers = [(out / f"{name}.nc", lambda p: write_results(ds, p)),
+               (out / f"{name}_statistics.csv", lambda p: write_csv(stats, p))]
     if plot is not None:
-        files.append(plot(out / f"{name}.png"))
+        writers.append((out / f"{name}.png", plot))
+    files: list[Path] = []
+    for path, write in writers:
+        try:
+            files.append(Path(write(path)))
+        except (OSError, RuntimeError, InputFileError) as exc:
+            for done in files:
+                done.unlink(missing_ok=True)
+            raise (exc if isinstance(exc, InputFileError) else write_error(path, exc)) from None
     return files
 
 

@@ -37,7 +37,7 @@ import yaml
 from pydantic import Field, ValidationError
 
 from fowtsim.cases.schema import _format_error, _Strict, parse_case
-from fowtsim.io.errors import InputFileError
+from fowtsim.io.errors import InputFileError, NoSpaceError, write_error
 from fowtsim.io.tables import atomic_path, write_csv
 
 
@@ -66,6 +66,9 @@ class SweepResult:
     failed: dict[str, str] = field(default_factory=dict)  # failed in this run
     failed_before: dict[str, str] = field(default_factory=dict)  # failed in an earlier run, not retried
     summary: Path | None = None
+    summary_error: str | None = None  # why the summary could not be written (a full disk)
+    stopped: str | None = None  # why the sweep stopped before its last case (a full disk)
+    not_run: list[str] = field(default_factory=list)  # cases it did not reach
 
 
 def load_sweep(path: str | Path) -> tuple[Sweep, list[SweepCase]]:
@@ -194,8 +197,18 @@ def folder_lock(out: Path) -> Iterator[None]:
 
 
 def _done(out: Path, name: str, retry_failed: bool = False) -> bool:
+    """Finished, or failed and not to be retried; a case that failed only because the disk
+    was full is not the case's fault and runs again."""
     finished = (out / f"{name}.nc").is_file() and (out / f"{name}_statistics.csv").is_file()
-    return finished or (not retry_failed and (out / f"{name}_failed.json").is_file())
+    failed = out / f"{name}_failed.json"
+    return finished or (not retry_failed and failed.is_file() and not _failed_for_space(failed))
+
+
+def _failed_for_space(failed: Path) -> bool:
+    try:
+        return bool(json.loads(failed.read_text()).get("no_space", False))
+    except (OSError, ValueError):
+        return False
 
 
 def _stored_case(out: Path, name: str) -> str | None:
@@ -267,9 +280,12 @@ def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
         return {"case": case.name, "status": "ok", "message": ""}
     except Exception as exc:  # noqa: BLE001 - a sweep records every failure and goes on
         record = {"case": case.name, "status": "failed", "message": f"{type(exc).__name__}: {exc}",
-                  "case_json": case.model_dump_json()}
-        with atomic_path(failed) as tmp:
-            Path(tmp).write_text(json.dumps(record, indent=1))
+                  "case_json": case.model_dump_json(), "no_space": isinstance(exc, NoSpaceError)}
+        try:
+            with atomic_path(failed) as tmp:
+                Path(tmp).write_text(json.dumps(record, indent=1))
+        except OSError as write_exc:  # the disk that refused the results may refuse this too
+            record["message"] += f" (and its {failed.name} could not be written: {write_exc.strerror or write_exc})"
         return record
 
 
@@ -337,12 +353,17 @@ def _run_sweep(cases, out: Path, *, workers, serial, scheduler, retry_failed, pr
             result.ran.append(rec["case"])
         else:
             result.failed[rec["case"]] = rec["message"]
-        write_summary(cases, out)
+            if rec.get("no_space") and result.stopped is None:
+                # every later case would run to its end and fail the same way
+                result.stopped = f"no space left for the results in {out} ({rec['case']})"
+        _summary(cases, out, result)
         if progress is not None:
             progress(finished, total)
 
     if todo and (serial or (workers <= 1 and scheduler is None)):
         for c in todo:
+            if result.stopped is not None:
+                break
             record(run_case_file(c.case.model_dump_json(by_alias=True), str(out), _text(c.source)))
     elif todo:
         from dask.distributed import Client, LocalCluster, as_completed
@@ -365,9 +386,23 @@ def _run_sweep(cases, out: Path, *, workers, serial, scheduler, retry_failed, pr
                                  [str(out.resolve())] * total, [_text(c.source) for c in todo], pure=False)
             for fut in as_completed(futures):
                 record(fut.result())
+                if result.stopped is not None:
+                    client.cancel(futures)  # the cases still queued or running
+                    break
         finally:
             client.close()
             if cluster is not None:
                 cluster.close()
-    result.summary = write_summary(cases, out)
+    _summary(cases, out, result)
+    done = set(result.ran) | set(result.failed) | set(result.skipped) | set(result.failed_before)
+    result.not_run = [c.name for c in cases if c.name not in done]
     return result
+
+
+def _summary(cases: list[SweepCase], out: Path, result: SweepResult) -> None:
+    """Write the summary; on a full disk keep going without it and say so."""
+    try:
+        result.summary = write_summary(cases, out)
+        result.summary_error = None
+    except OSError as exc:
+        result.summary_error = str(write_error(out / "sweep_summary.csv", exc))

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from fowtsim.io.errors import InputFileError
+from fowtsim.io.errors import InputFileError, write_error
 from fowtsim.io.tables import atomic_path
 
 _STATISTIC = re.compile(r"_(mean|std|max)$")  # the summary's statistics columns
@@ -45,10 +45,8 @@ def write_results(ds: xr.Dataset, path: str | Path) -> Path:
     try:
         with atomic_path(path) as tmp:
             ds.to_netcdf(tmp, engine="netcdf4")
-    except OSError as exc:  # no space, no permission: named, and no partial file left
-        raise InputFileError(path, f"cannot write the results: {exc.strerror or exc}") from None
-    except RuntimeError as exc:  # netCDF4 reports a failed write (a full disk among others) so
-        raise InputFileError(path, f"cannot write the results (netCDF: {exc}); is the disk full?") from None
+    except (OSError, RuntimeError) as exc:  # no space, no permission: named, no partial file left
+        raise write_error(path, exc, needed_bytes=ds.nbytes) from None
     return Path(path)
 
 
