@@ -398,3 +398,28 @@ def test_a_bottom_fixed_fault_keeps_the_series_up_to_it_marked_failed(tmp_path):
         speed = ds.RotSpeed.values
         assert speed[0] > 7.0 and np.all(np.diff(speed[1:-1]) < 0)  # braked all the way down
     assert _no_results(tmp_path / "out")
+
+
+def test_a_sweep_records_every_setting_of_every_case(tmp_path):
+    """Varied and fixed settings alike, as the case that ran (SI, defaults filled in), so a
+    summary row is traced to exactly what produced it."""
+    import csv
+    import json
+
+    import xarray as xr
+
+    sweep = {"kind": "sweep", "name": "s", "base": {**PLATFORM, "duration": "0.5 min"},
+             "rows": [{"waves.height": h} for h in ("1 m", "3 m")]}
+    out = tmp_path / "out"
+    result = CliRunner().invoke(main, ["sweep", str(_write(tmp_path, sweep, "sweep.yaml")), "--serial", "--out",
+                                       str(out)])
+    assert result.exit_code == 0, result.output
+    with open(out / "sweep_settings.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert [r["case"] for r in rows] == ["s_1 m", "s_3 m"]
+    assert [float(r["waves.height"]) for r in rows] == [1.0, 3.0]          # varied
+    assert {float(r["duration"]) for r in rows} == {30.0}                    # fixed, in SI
+    assert {r["mooring.model"] for r in rows} == {"quasi-static"}           # a default filled in
+    with xr.open_dataset(out / "s_3 m.nc") as ds:
+        ran = json.loads(ds.attrs["case_json"])
+    assert float(rows[1]["waves.period"]) == ran["waves"]["period"] and float(rows[1]["dt"]) == ran["dt"]

@@ -292,7 +292,7 @@ def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
 def write_summary(cases: list[SweepCase], out: Path) -> Path:
     """``sweep_summary.csv`` from the per-case files that exist (the varied values, the
     status, mean/std/max of every channel, and the DEL and time of the maximum of every
-    structural load channel)."""
+    structural load channel), and ``sweep_settings.csv`` (every setting of every case)."""
     rows: list[dict[str, Any]] = []
     for c in cases:
         row: dict[str, Any] = {"case": c.name, **{k: v for k, v in c.values.items()}}
@@ -313,11 +313,33 @@ def write_summary(cases: list[SweepCase], out: Path) -> Path:
         else:
             row["status"] = "not run"
         rows.append(row)
+    write_settings(cases, out)
+    return write_csv(_table(rows), out / "sweep_summary.csv")
+
+
+def _table(rows: list[dict[str, Any]]) -> dict[str, list]:
     columns: list[str] = []
     for r in rows:
         columns += [k for k in r if k not in columns]
-    table = {k: [r.get(k, "") for r in rows] for k in columns}
-    return write_csv(table, out / "sweep_summary.csv")
+    return {k: [r.get(k, "") for r in rows] for k in columns}
+
+
+def _flatten(value: Any, prefix: str = "") -> dict[str, Any]:
+    if isinstance(value, dict):
+        out: dict[str, Any] = {}
+        for key, item in value.items():
+            out.update(_flatten(item, f"{prefix}.{key}" if prefix else str(key)))
+        return out
+    return {prefix: json.dumps(value) if isinstance(value, list) else ("" if value is None else value)}
+
+
+def write_settings(cases: list[SweepCase], out: Path) -> Path:
+    """``sweep_settings.csv``: every setting of every case, varied and fixed alike, as the
+    fully expanded case (SI units, defaults filled in) with dotted keys, one row per case,
+    so a summary row can be traced to exactly what ran (each result file also carries its
+    case as ``case_json``)."""
+    rows = [{"case": c.name, **_flatten(json.loads(c.case.model_dump_json()))} for c in cases]
+    return write_csv(_table(rows), out / "sweep_settings.csv")
 
 
 def run_sweep(cases: list[SweepCase], out_dir: str | Path, *, workers: int = 2, serial: bool = False,
