@@ -387,7 +387,7 @@ def test_a_bottom_fixed_fault_keeps_the_series_up_to_it_marked_failed(tmp_path):
                         "parameters": {"pitch_deg": 0.0, "torque": 2.0e8}}, "output": {"plots": False}}
     result = CliRunner().invoke(main, ["run", str(_write(tmp_path, data)), "--out", str(tmp_path / "out")])
     assert result.exit_code != 0
-    found = re.search(r"rotor run away, non-finite loads or a non-finite controller command at t = ([\d.]+) s",
+    found = re.search(r"rotor speed out of range \(stalled or run away\) or non-finite rotor loads at t = ([\d.]+) s",
                       " ".join(result.output.split()))
     assert found, result.output
     stall = float(found.group(1))

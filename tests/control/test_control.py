@@ -284,3 +284,25 @@ def test_wind_step_response_has_the_designed_dynamics(iea15, setup):
     k_min = int(np.argmin(np.where(after, err, np.inf)))
     assert crossing == pytest.approx(1.0 / w_des, rel=0.15)
     assert t[k_min] - t_step == pytest.approx(2.0 / w_des, rel=0.15)
+
+
+def test_a_non_finite_command_stops_the_bottom_fixed_run_at_its_step(iea15, setup):
+    """A schedule poisoned with NaN after it was built: the compiled bottom-fixed loop stops
+    at the step the controller first commands NaN, saying so (issue 16), with the series up
+    to it kept, instead of a 'run away' one step later."""
+    from fowtsim.control.controller import R_PITCH
+    from fowtsim.sim.platform import SimulationUnstable
+
+    disk, schedule, _, cs = setup
+    op = schedule.operating_point(12.0)
+    dt = 0.1
+    controller = PaperController(iea15, cs, strategy("baseline"), dt)
+    controller.packed().table[R_PITCH, :] = np.nan
+    turbine = FixedTurbine(iea15, disk, steady_field(12.0, iea15.rotor.hub_height, 0.0, duration=1.0),
+                           controller, dt, "hub")
+    with pytest.raises(SimulationUnstable,
+                       match=r"^the controller commanded a non-finite blade pitch or generator torque at t = 0.00 s"
+                       ) as raised:
+        turbine.run(20.0, op.rotor_speed, op.pitch, op.generator_torque)
+    partial = raised.value.partial
+    assert partial.time.size == 1 and np.isfinite(partial.RotSpeed.values).all()

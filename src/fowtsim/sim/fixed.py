@@ -27,7 +27,8 @@ from fowtsim.model.turbine import Turbine
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.platform import SimulationUnstable
 from fowtsim.sim.rotor import Drivetrain, check_wind_signal, record_rotor, rotor_aero_step, rotor_arrays
-from fowtsim.sim.state import C_WIND_OP, N_ROTOR_RECORD, ROTOR_CHANNELS, channel_variables, rotor_channels
+from fowtsim.sim.state import (C_WIND_OP, LOOP_STATUS, N_ROTOR_RECORD, ROTOR_CHANNELS, channel_variables,
+                             rotor_channels)
 from fowtsim.sim.structure import structural_channels
 from fowtsim.wind.field import WindField
 
@@ -37,7 +38,9 @@ def fixed_loop(n_steps, dt, omega0, drive, hub_signal_weight, rotor, controller,
     :class:`fowtsim.sim.rotor.RotorArrays` of the rotor at rest, ``drive`` its
     :class:`fowtsim.sim.rotor.Drivetrain`, ``controller`` a compiled one
     (:mod:`fowtsim.sim.control`: the paper's or ROSCO). Returns the number of steps
-    recorded (fewer: the rotor ran away, or the controller failed)."""
+    recorded and the status (0: all ran; else the reason it stopped: 3 the rotor ran away
+    or its loads are not finite, 4 the controller failed, 5 it commanded a non-finite pitch
+    or torque, caught at the step it appears; :data:`fowtsim.sim.state.LOOP_STATUS`)."""
     inertia, gear, efficiency = drive
     cmd = np.zeros(4)
     omega = omega0
@@ -49,14 +52,16 @@ def fixed_loop(n_steps, dt, omega0, drive, hub_signal_weight, rotor, controller,
         signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
         record_rotor(n, omega, pitch, torque, efficiency, gear, rotor.work, hh, ra, 0.0, inflow_tau1(rotor.inflow), out)
         if not np.isfinite(hub[3]) or not (omega > 0.0) or omega > 10.0:
-            return n
+            return n, 3
         # the controller sees this step's measurements; its commands act from the next step
         if controller_command(controller, n * dt, omega, signal, 0.0, 0.0, 0.0, cmd) < 0:
-            return n
+            return n, 4
+        if not (np.isfinite(cmd[0]) and np.isfinite(cmd[1])):
+            return n, 5
         out[n, C_WIND_OP] = cmd[2]
         f = (hub[3] - gear * torque) / inertia
         omega, f_prev = _advance(omega, f, f_prev, dt, n)
-    return n_steps + 1
+    return n_steps + 1, 0
 
 
 @njit
@@ -102,17 +107,17 @@ class FixedTurbine:
         gear = self.turbine.drivetrain.gearbox_ratio
         self.controller.reset(Measurements(0.0, rotor_speed, rotor_speed * gear, pitch, torque))
         if compiled_controller(self.controller):
-            done = fixed_loop(n_steps, self.dt, float(rotor_speed), self.drivetrain(), hub_weight, rotor,
-                              self.controller.packed(), out)
+            done, status = fixed_loop(n_steps, self.dt, float(rotor_speed), self.drivetrain(), hub_weight, rotor,
+                                      self.controller.packed(), out)
         else:
-            done = self._python_loop(n_steps, float(rotor_speed), pitch, torque, hub_weight, rotor, out)
-        if done < n_steps + 1:
+            done, status = self._python_loop(n_steps, float(rotor_speed), pitch, torque, hub_weight, rotor, out)
+        if status != 0:
             # keep the series up to and including the step that failed, marked as failed by
             # the runner (NAME_failed.nc), as the floating turbine does
             rows = min(done + 1, n_steps + 1)
             partial = self._dataset(out[:rows], np.arange(rows) * self.dt)
-            raise SimulationUnstable(f"rotor run away, non-finite loads or a non-finite controller command at "
-                                     f"t = {done * self.dt:.2f} s (rotor speed {out[done, 0] * 30 / np.pi:.4g} rpm)",
+            raise SimulationUnstable(f"{LOOP_STATUS[status]} at t = {done * self.dt:.2f} s (rotor speed "
+                                     f"{out[done, 0] * 30 / np.pi:.4g} rpm)",
                                      done * self.dt, out[done].copy(), partial=partial, step=done)
         return self._dataset(out, np.arange(n_steps + 1) * self.dt)
 
@@ -145,11 +150,11 @@ class FixedTurbine:
             hh, ra = rotor_aero_step(t, omega, pitch, n > 0, rotor)
             record_rotor(n, omega, pitch, torque, eff, gear, rotor.work, hh, ra, 0.0, inflow_tau1(rotor.inflow), out)
             if not np.isfinite(hub[3]) or not omega > 0.0 or omega > 10.0:
-                return n
+                return n, 3
             signal = hub_weight * hh + (1.0 - hub_weight) * ra
             command = self.controller.step(Measurements(t, omega, omega * gear, pitch, torque, signal, hh, ra))
             out[n, C_WIND_OP] = self.controller.operating_point_wind
             f = (hub[3] - gear * torque) / inertia
             omega, f_prev = _advance(omega, f, f_prev, self.dt, n)
             pitch, torque = command.collective_pitch, command.torque
-        return n_steps + 1
+        return n_steps + 1, 0

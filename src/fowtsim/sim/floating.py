@@ -51,7 +51,7 @@ from fowtsim.sim.platform import (PlatformModel, PlatformState, SimulationUnstab
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.rotor import (Drivetrain, body_sector_points, check_wind_signal, record_rotor, rotor_aero_step,
                                rotor_arrays, rotor_platform_loads, rotor_pose)
-from fowtsim.sim.state import C_WIND_OP, FLOATING_ROTOR_CHANNELS as ROTOR_CHANNELS
+from fowtsim.sim.state import C_WIND_OP, FLOATING_ROTOR_CHANNELS as ROTOR_CHANNELS, LOOP_STATUS
 from fowtsim.sim.state import N_ROTOR_RECORD, N_TURBINE_STATE as N_STATE, OMEGA, PLATFORM_CHANNELS, ROTOR_LOAD_CHANNELS
 from fowtsim.sim.state import PLATFORM_ACCELERATION_CHANNELS, channel_variables, rotor_channels
 from fowtsim.sim.structure import body_accelerations, structural_channels
@@ -59,10 +59,6 @@ from fowtsim.wind.field import WindField
 
 MAX_ROTOR_SPEED = 10.0  # rad/s: beyond this the rotor has run away
 
-STATUS_TEXT = {1: "non-finite or runaway platform state", 2: "a mooring line failed to converge",
-               3: "rotor speed out of range (stalled or run away) or non-finite rotor loads",
-               4: "the controller failed",
-               5: "the controller commanded a non-finite blade pitch or generator torque"}
 
 
 class Forcing(NamedTuple):
@@ -364,7 +360,7 @@ class FloatingTurbine:
 
     def _fail(self, status: int, step: int, y: np.ndarray):
         t = step * self.platform.dt
-        what = STATUS_TEXT[status]
+        what = LOOP_STATUS[status]
         if status == 4 and hasattr(self.controller, "failure_message"):
             what += f" ({self.controller.failure_message()})"
         raise SimulationUnstable(f"simulation unstable at t = {t:.3f} s: {what}; {describe_state(y[:6])}; "

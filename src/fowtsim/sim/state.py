@@ -23,6 +23,13 @@ OMEGA = 12             # rotor speed in the turbine's state
 N_TURBINE_STATE = 13   # platform and rotor
 
 
+# why a compiled time loop stopped early (its returned status; 0: it did not)
+LOOP_STATUS = {1: "non-finite or runaway platform state", 2: "a mooring line failed to converge",
+               3: "rotor speed out of range (stalled or run away) or non-finite rotor loads",
+               4: "the controller failed",
+               5: "the controller commanded a non-finite blade pitch or generator torque"}
+
+
 @dataclass(frozen=True)
 class Channel:
     name: str       # as OpenFAST writes it where it has one
