@@ -60,7 +60,6 @@ from fowtsim.wind.field import WindField
 MAX_ROTOR_SPEED = 10.0  # rad/s: beyond this the rotor has run away
 
 
-
 class Forcing(NamedTuple):
     """Loads given for every step."""
 
