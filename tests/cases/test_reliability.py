@@ -322,7 +322,7 @@ def test_a_sweep_onto_a_full_disk_stops_cleanly_and_resumes(tmp_path, small_disk
     assert "stopped: no space left for the results" in result.output and "2 cases not run" in result.output
     names = sorted(p.name for p in out.iterdir())
     assert names == [".fowtsim-sweep.lock", "k_1 m.nc", "k_1 m_statistics.csv", "k_2 m_failed.json",
-                     "sweep_summary.csv"]  # no half-written file, nothing of the cases not run
+                     "sweep_settings.csv", "sweep_summary.csv"]  # no half-written file, nothing of the cases not run
     with open(out / "sweep_summary.csv") as fh:
         status = [r["status"] for r in csv.DictReader(fh)]
     assert status[0] == "ok" and status[1].startswith("failed: NoSpaceError") and status[2:] == ["not run"] * 2
