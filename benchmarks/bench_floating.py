@@ -11,7 +11,10 @@ loop's time with it over the time without, minus 1). ``end_to_end_s``: the same 
 user runs it, ``fowtsim.simulate`` of ``examples/floating/dlc16_12mps_modified.yaml``
 from the case file to the written NetCDF and statistics, the turbulence generated (the
 wind-field cache off); ``end_to_end_cached_s`` the same with the field from the cache
-(the other cases of a sweep that share it).
+(the other cases of a sweep that share it). With ``--threads N`` (issue 15) the disk's
+stations are solved on N threads: the hour also runs on one thread in the same process
+and the line adds ``threads``, ``loop_s_one_thread`` and ``thread_speedup`` (the
+one-thread loop's time over the N-thread one); the end-to-end runs use N threads.
 """
 
 from __future__ import annotations
@@ -22,8 +25,10 @@ import resource
 import sys
 import time
 
-os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+THREADS = int(sys.argv[sys.argv.index("--threads") + 1]) if "--threads" in sys.argv else 1
+os.environ.setdefault("NUMBA_NUM_THREADS", str(THREADS))
 
+from fowtsim._numerics import set_threads  # noqa: E402
 from fowtsim.aero.dynamic_inflow import DynamicInflow  # noqa: E402
 from fowtsim.cases.control_study import control_schedule  # noqa: E402
 from fowtsim.control.strategies import PaperController, strategy  # noqa: E402
@@ -58,8 +63,10 @@ def main() -> dict:
         ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q0)
         return time.perf_counter() - t1, ds
 
-    simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt))  # compile or load the cache
-    loop_s, ds = simulate(model)
+    set_threads(THREADS)
+    threaded = disk.with_threads(THREADS)
+    simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt), threaded)  # compile or load the cache
+    loop_s, ds = simulate(model, threaded)
     steps = model.n_steps
     peak_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
     result = {"benchmark": "floating", "real_time_factor": duration / loop_s, "loop_s": loop_s,
@@ -67,6 +74,9 @@ def main() -> dict:
               "steps": steps, "sectors": disk.n_radial * disk.n_azimuth, "wave_components": int(waves.omega.size),
               "drag_strips": int(model.strips.n_strips),
               "pitch_std_deg": float(ds.PtfmPitch.sel(time=slice(300, None)).std())}
+    if THREADS > 1:
+        loop_one, _ = simulate(model, disk.with_threads(1))
+        result.update(threads=THREADS, loop_s_one_thread=loop_one, thread_speedup=loop_one / loop_s)
     if "--dynamic-inflow" in sys.argv:
         dynamic = disk.with_inflow(DynamicInflow("dynamic"))
         simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt), dynamic)
@@ -100,7 +110,7 @@ def end_to_end() -> dict:
         try:
             for key in ("end_to_end_s", "end_to_end_cached_s"):
                 t0 = time.perf_counter()
-                fowtsim.simulate(case, Path(scratch) / "out")
+                fowtsim.simulate(case, Path(scratch) / "out", threads=THREADS)
                 out[key] = time.perf_counter() - t0
         finally:
             cache.cache_dir = original

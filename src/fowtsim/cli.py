@@ -170,7 +170,9 @@ def decay(dofs, platform_name, mass_preset, drag_model, mooring_model, dt, out_d
 @click.argument("case_files", nargs=-1, required=True, type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
               default=Path("results/run"), show_default=True, help="Output folder.")
-def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
+@click.option("--threads", type=click.IntRange(1, 256), default=1, show_default=True,
+              help="Threads for a turbine's rotor (its stations solved in parallel; same results).")
+def run(case_files: tuple[Path, ...], out_dir: Path, threads: int) -> None:
     """Run case files: platform-only (still water, regular or JONSWAP waves), a
     bottom-fixed turbine (steady, turbulent or .bts wind with a controller) or a floating
     turbine (wind, waves and controller). Several bottom-fixed cases also get summary.csv
@@ -187,7 +189,7 @@ def run(case_files: tuple[Path, ...], out_dir: Path) -> None:
     for path, case in cases:
         with _progress(case.name) as progress:
             try:
-                result = simulate(case, out_dir, source=path, progress=progress)
+                result = simulate(case, out_dir, source=path, progress=progress, threads=threads)
             except _USER_ERRORS as exc:
                 _fail(exc)
         if isinstance(case, FloatingTurbineCase):

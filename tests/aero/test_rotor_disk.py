@@ -45,3 +45,37 @@ def test_uniform_inflow_matches_single_annulus_on_tilted_rotor(iea15):
     tilted = disk_loads(disk, steady_inflow(disk, v), omega, 0.0)[HUB_FX]
     axial = disk_loads(flat, steady_inflow(flat, v * np.cos(iea15.rotor.shaft_tilt)), omega, 0.0)[HUB_FX]
     assert abs(tilted / axial - 1) < 0.02
+
+
+def test_stations_solved_in_parallel_give_the_same_loads_bit_for_bit(iea15):
+    """threads > 1 (issue 15): the stations are solved on numba's pool and their loads
+    summed in the serial order, so a warm-started sequence of solves in sheared inflow gives
+    exactly the serial numbers (and the same residual evaluations), not merely close ones."""
+    from fowtsim._numerics import set_threads
+    from fowtsim.aero.rotor import BemtState
+
+    disk = RotorDisk.from_rotor(iea15.rotor, 50, 36)
+    wind = steady_inflow(disk, 11.0, shear_exponent=0.2)
+    results = {}
+    for threads in (1, 2):
+        d = disk.with_threads(threads)
+        set_threads(threads)
+        state, loads = BemtState.empty(d), []
+        for k in range(4):  # cold, then warm starts from a changing operating point
+            loads.append(disk_loads(d, wind * (1.0 + 0.01 * k), 0.75 + 0.002 * k, 0.02, state))
+        results[threads] = (np.array(loads), state.n_evals, state.sectors.copy())
+    set_threads(1)
+    assert np.array_equal(results[1][0], results[2][0])
+    assert results[1][1] == results[2][1] > 0
+    assert np.array_equal(results[1][2], results[2][2])
+
+
+def test_threads_must_be_a_whole_number_at_least_one(iea15):
+    import pytest
+
+    from fowtsim.model.rotor import ModelError
+
+    disk = RotorDisk.from_rotor(iea15.rotor, 10, 4)
+    for bad in (0, -1, 1.5):
+        with pytest.raises(ModelError, match="threads must be a whole number >= 1"):
+            disk.with_threads(bad)

@@ -423,3 +423,15 @@ def test_a_sweep_records_every_setting_of_every_case(tmp_path):
     with xr.open_dataset(out / "s_3 m.nc") as ds:
         ran = json.loads(ds.attrs["case_json"])
     assert float(rows[1]["waves.period"]) == ran["waves"]["period"] and float(rows[1]["dt"]) == ran["dt"]
+
+
+def test_more_threads_than_numbas_pool_is_named_before_anything_runs(tmp_path):
+    import numba
+
+    pool = int(numba.config.NUMBA_NUM_THREADS)
+    out = tmp_path / "out"
+    result = CliRunner().invoke(main, ["run", str(_write(tmp_path, PLATFORM)), "--threads", str(pool + 1),
+                                       "--out", str(out)])
+    assert result.exit_code == 2, result.output
+    assert f"threads must be 1..{pool} (numba's pool, NUMBA_NUM_THREADS={pool}), got {pool + 1}" in result.output
+    assert "Traceback" not in result.output and _no_results(out)

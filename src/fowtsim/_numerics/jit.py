@@ -63,6 +63,19 @@ def njit(func: Callable | None = None, /, **kwargs: Any) -> Callable:
     return numba.njit(**kwargs)(func)
 
 
+prange = numba.prange
+
+
+def set_threads(n: int) -> None:
+    """Run this process's parallel kernels on ``n`` threads of numba's pool (the rotor's
+    sector solves with ``threads > 1``); the pool's size is fixed when numba starts
+    (``NUMBA_NUM_THREADS``, by default the number of cores)."""
+    limit = int(numba.config.NUMBA_NUM_THREADS)
+    if not 1 <= n <= limit:
+        raise ValueError(f"threads must be 1..{limit} (numba's pool, NUMBA_NUM_THREADS={limit}), got {n}")
+    numba.set_num_threads(n)
+
+
 def dispatch_on_first(stub: Callable, implementations: dict[type, Callable]) -> Callable:
     """Make ``stub`` callable from compiled code, with the implementation chosen when the
     caller is compiled by the NamedTuple class of its first argument (a model choice made

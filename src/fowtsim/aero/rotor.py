@@ -34,7 +34,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fowtsim._numerics import njit
+from fowtsim._numerics import njit, prange
 from fowtsim._numerics.wrench import add_force
 from fowtsim.aero import bemt
 from fowtsim.aero.dynamic_inflow import (MODE_QUASI_STEADY, DynamicInflow, InflowState, begin_step, end_step,
@@ -69,6 +69,7 @@ class DiskArrays(NamedTuple):
     alpha0: float         # first angle of the grid [rad]
     inv_dalpha: float     # inverse grid step [1/rad]
     root_arm: np.ndarray  # (N_r,) distance of the station from the blade root along the pitch axis [m]
+    threads: int          # > 1: the stations are solved in parallel (numba's pool), the loads summed in order
 
 
 class BemtMemory(NamedTuple):
@@ -77,7 +78,7 @@ class BemtMemory(NamedTuple):
     phi: np.ndarray       # (N_r, N_theta) previous inflow angles [rad], updated in place
     slope: np.ndarray     # (N_r, N_theta) residual slopes at those roots
     sectors: np.ndarray   # (N_r, N_theta, N_OUT) per-sector solutions (previous on entry)
-    work: np.ndarray      # (N_theta, N_WORK + 2) scratch
+    work: np.ndarray      # (N_r, N_theta, N_WORK + 2) scratch, one slab per station
 
 
 
@@ -131,6 +132,7 @@ class RotorDisk:
     e_n: np.ndarray
     positions: np.ndarray
     inflow: DynamicInflow = DynamicInflow()
+    threads: int = 1
 
     @property
     def n_radial(self) -> int:
@@ -192,6 +194,14 @@ class RotorDisk:
         """The same disk with another inflow model."""
         return replace(self, inflow=inflow)
 
+    def with_threads(self, threads: int) -> "RotorDisk":
+        """The same disk solved on ``threads`` threads (the stations in parallel; the loads
+        are summed in the same order, so every result is the same bit for bit). The
+        process's numba pool must have them (:func:`fowtsim._numerics.set_threads`)."""
+        if not (isinstance(threads, (int, np.integer)) and threads >= 1):
+            raise ModelError(f"threads must be a whole number >= 1, got {threads!r}")
+        return replace(self, threads=int(threads))
+
     def arrays(self) -> DiskArrays:
         rotor, p = self.rotor, self.polars
         sweep_inflow = self.in_plane_offset * np.sin(self.cone)
@@ -201,7 +211,8 @@ class RotorDisk:
         return DiskArrays(self.r, self.ds, self.chord, self.twist, self.sigma_p, self.c_tip, self.c_hub,
                           axis_ratio, sweep_inflow, self.e_n, self.e_t, self.positions,
                           float(rotor.n_blades), float(rotor.air_density),
-                          p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha), self.r - rotor.hub_radius)
+                          p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha), self.r - rotor.hub_radius,
+                          int(self.threads))
 
     def inflow_state(self) -> InflowState:
         """A fresh state of the inflow model for this disk."""
@@ -246,7 +257,7 @@ class BemtState:
     warm: bool = False
     n_evals: int = 0
     sectors: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, bemt.N_OUT)))
-    work: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
+    work: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, bemt.N_WORK + 2)))
 
     def memory(self) -> BemtMemory:
         return BemtMemory(self.phi, self.slope, self.sectors, self.work)
@@ -255,7 +266,7 @@ class BemtState:
     def empty(cls, disk: RotorDisk) -> "BemtState":
         shape = (disk.n_radial, disk.n_azimuth)
         return cls(phi=np.zeros(shape), slope=np.zeros(shape),
-                   sectors=np.zeros(shape + (bemt.N_OUT,)), work=np.zeros((disk.n_azimuth, bemt.N_WORK + 2)))
+                   sectors=np.zeros(shape + (bemt.N_OUT,)), work=np.zeros(shape + (bemt.N_WORK + 2,)))
 
 
 @njit(inline="always")
@@ -286,6 +297,28 @@ def _add_station_loads(i, disk, sectors, hub):
         add_force(hub, position[i, j, 0], position[i, j, 1], position[i, j, 2], fx, fy, fz)
 
 
+@njit(inline="always")
+def _solve_one_station(i, slab, wind, omega, pitch, disk, memory, warm):
+    """The BEMT of station i's sectors in scratch slab ``slab``; residual evaluations."""
+    phi_state, slope_state, sectors, work = memory
+    vx = work[slab, :, bemt.N_WORK]
+    vy = work[slab, :, bemt.N_WORK + 1]
+    _station_inflow(i, wind, omega, disk, vx, vy)
+    polars = StationPolars(disk.cl, disk.cd, i, disk.alpha0, disk.inv_dalpha)
+    return bemt.solve_station(vx, vy, disk.twist[i] + pitch, disk.sigma_p[i], disk.c_tip[i], disk.c_hub[i],
+                              polars, phi_state[i], slope_state[i], warm, sectors[i], work[slab, :, : bemt.N_WORK])
+
+
+@njit(parallel=True)
+def _solve_stations_parallel(wind, omega, pitch, disk, memory, warm):
+    # the stations are independent: each writes only its own rows of the memory and its
+    # own scratch slab
+    n_eval = 0
+    for i in prange(disk.r.shape[0]):
+        n_eval += _solve_one_station(i, i, wind, omega, pitch, disk, memory, warm)
+    return n_eval
+
+
 @njit
 def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
     """BEMT over all sectors and the sum of their loads about the apex (Eqs. 5-6).
@@ -306,33 +339,37 @@ def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
 
     Returns the total number of residual evaluations.
     """
-    phi_state, slope_state, sectors, work = memory
+    sectors, work = memory.sectors, memory.work
     n_r = disk.r.shape[0]
     n_t = disk.e_t.shape[0]
     for k in range(6):
         hub[k] = 0.0
-    n_eval = 0
-    vx = work[:, bemt.N_WORK]
-    vy = work[:, bemt.N_WORK + 1]
-    scratch = work[:, : bemt.N_WORK]
+    parallel = disk.threads > 1
+    n_eval = _solve_stations_parallel(wind, omega, pitch, disk, memory, warm) if parallel else 0
     dynamic = inflow.mode != MODE_QUASI_STEADY
     old, new, h, tau1 = 0, 1, 0.0, 0.0
     if dynamic:
         old, new, h, tau1 = begin_step(t, inflow, not warm)
     a_sum = 0.0
     u0_sum = 0.0
+    # loads (and the dynamic filter's means) are summed station by station in one order,
+    # whether the stations were solved here or in parallel above
     for i in range(n_r):
-        _station_inflow(i, wind, omega, disk, vx, vy)
-        polars = StationPolars(disk.cl, disk.cd, i, disk.alpha0, disk.inv_dalpha)
-        theta = disk.twist[i] + pitch
-        n_eval += bemt.solve_station(vx, vy, theta, disk.sigma_p[i], disk.c_tip[i], disk.c_hub[i],
-                                     polars, phi_state[i], slope_state[i], warm, sectors[i], scratch)
+        # solved in this loop, one scratch slab serves every station (it stays in the L1
+        # cache); the parallel solve left one per station
+        slab = i if parallel else 0
+        if not parallel:
+            n_eval += _solve_one_station(i, slab, wind, omega, pitch, disk, memory, warm)
         if not dynamic:
             _add_station_loads(i, disk, sectors, hub)
             continue
         # the filtered induction of this station, then its loads from it
         filter_station(i, sectors[i], inflow, old, new, h, tau1)
         w_dyn, out = inflow.w, inflow.sectors
+        vx = work[slab, :, bemt.N_WORK]
+        vy = work[slab, :, bemt.N_WORK + 1]
+        polars = StationPolars(disk.cl, disk.cd, i, disk.alpha0, disk.inv_dalpha)
+        theta = disk.twist[i] + pitch
         for j in range(n_t):
             a_sum += sectors[i, j, bemt.OUT_A]
             u0_sum += vx[j]

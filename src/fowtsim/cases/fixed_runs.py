@@ -32,12 +32,12 @@ class FixedRun:
 
 
 def run_fixed_case(case: FixedTurbineCase, out_dir: str | Path | None = None,
-                   source: Path | None = None, progress=None) -> FixedRun:
+                   source: Path | None = None, progress=None, threads: int = 1) -> FixedRun:
     """Run a bottom-fixed case from the steady operating point of its mean wind speed and
     write ``NAME.nc``, ``NAME_statistics.csv`` and ``NAME.png``."""
     started = time.perf_counter()  # the run's own wall time, set-up included (run_time_s)
     turbine = load_turbine(case.turbine)
-    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor)
+    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor, threads)
     wind = build_wind(case.wind, case.duration, case.dt, turbine.rotor.hub_height, source)
     try:
         controller = build_controller(case.control, case.dt, turbine, cs, source)

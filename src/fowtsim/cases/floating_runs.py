@@ -37,13 +37,15 @@ class FloatingRun:
     files: list[Path]
 
 
-def build_floating(case: FloatingTurbineCase, source: Path | None = None) -> tuple[FloatingTurbine, object]:
-    """The coupled model of a case and the operating point it starts from."""
+def build_floating(case: FloatingTurbineCase, source: Path | None = None,
+                   threads: int = 1) -> tuple[FloatingTurbine, object]:
+    """The coupled model of a case (its rotor solved on ``threads``) and the operating
+    point it starts from."""
     turbine = load_turbine(case.turbine)
     platform, mass = build_platform(case, source)
     dt = case.time_step
     waves = build_waves(case, platform.water_depth, dt)
-    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor)
+    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor, threads)
     wind = build_wind(case.wind, case.duration, dt, turbine.rotor.hub_height, source)
     try:
         model = PlatformModel.build(platform, waves, dt=dt, duration=case.duration, drag_model=case.hydro.drag,
@@ -71,11 +73,11 @@ def run_start(case: FloatingTurbineCase, sim: FloatingTurbine, op) -> tuple[np.n
 
 
 def run_floating_case(case: FloatingTurbineCase, out_dir: str | Path | None = None,
-                      source: Path | None = None, progress=None) -> FloatingRun:
+                      source: Path | None = None, progress=None, threads: int = 1) -> FloatingRun:
     """Simulate a floating-turbine case; write ``<name>.nc``, ``<name>_statistics.csv``
     and ``<name>.png`` (platform pitch, rotor speed, blade pitch, thrust: Figs. 13, 15)."""
     started = time.perf_counter()  # the run's own wall time, set-up included (run_time_s)
-    sim, op = build_floating(case, source)
+    sim, op = build_floating(case, source, threads)
     model = sim.platform
     q0, external, meta = run_start(case, sim, op)
     out = Path(out_dir) if out_dir is not None else None

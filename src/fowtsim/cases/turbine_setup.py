@@ -46,16 +46,17 @@ def strategy_parameters(c: Control):
     return strategy(c.strategy, **strategy_overrides(c.strategy, c.parameters))
 
 
-def turbine_schedule(turbine, c: Control, rotor: RotorOptions):
+def turbine_schedule(turbine, c: Control, rotor: RotorOptions, threads: int = 1):
     """(controller schedule, operating schedule, disk) tuned as the strategy asks, for the
     case's rotor options (discretisation, blade geometry, inflow model: the schedule is
-    steady, so the inflow model only joins the disk the time loop runs)."""
+    steady, so the inflow model only joins the disk the time loop runs); ``threads`` the
+    disk the time loop runs is solved on (an execution choice: same results)."""
     params = strategy_parameters(c)
     tuning = {} if params is None else dict(pitch_tuning=(params.pitch_omega, params.pitch_zeta),
                                             torque_tuning=(params.torque_omega, params.torque_zeta))
     cs, schedule, disk = control_schedule(turbine, rotor.n_radial, rotor.n_azimuth, blade_geometry=rotor.blade,
                                           **tuning)
-    return cs, schedule, disk.with_inflow(DynamicInflow(rotor.inflow, rotor.tau1))
+    return cs, schedule, disk.with_inflow(DynamicInflow(rotor.inflow, rotor.tau1)).with_threads(threads)
 
 
 def build_controller(c: Control, dt: float, turbine, schedule, source: Path | None):
