@@ -58,3 +58,39 @@ def test_precurve_lowers_thrust_and_power_at_the_design_point(iea15):
     d_ct = coeff["curved"][1] - coeff["straight"][1]
     assert d_ct == pytest.approx(-0.0063, rel=0.15)
     assert -0.008 < d_cp < -0.003
+
+
+def test_blade_root_moments_of_a_curved_blade_are_the_cross_product_of_its_loads(iea15):
+    """RootMxc/RootMyc of a curved blade (issue 13): the aerodynamic root moments equal
+    sum (p - p_root) x F over the blade's stations, from the sector positions and force
+    vectors themselves, in the blade's coned frame (x_c the coned normal, y_c against the
+    motion, z_c the straight pitch axis); the precurve and the lean of the local normal
+    change the flap moment by more than this test's tolerance, so leaving them out fails."""
+    from fowtsim.aero import bemt
+    from fowtsim.aero.rotor import BemtState, blade_root_aero, disk_loads
+    from fowtsim.aero.steady import steady_inflow
+
+    rotor = iea15.rotor
+    disk = RotorDisk.from_rotor(rotor, 30, 12, geometry="curved")
+    state = BemtState.empty(disk)
+    disk_loads(disk, steady_inflow(disk, 10.0, shear_exponent=0.2), 0.8, 0.0, state)
+    arrays = disk.arrays()
+    n_t = disk.n_azimuth
+    j = 3
+    psi = (j + 0.5) * 2 * np.pi / n_t  # blade 1 on sector j's centre: no azimuth interpolation
+    root = np.zeros(6)
+    blade_root_aero(psi, arrays, state.sectors, root)
+    g = rotor.cone_angle
+    e_x = np.array([1.0, 0.0, 0.0])
+    e_r, e_t = disk.e_r[j], disk.e_t[j]
+    z_c, x_c, y_c = np.cos(g) * e_r - np.sin(g) * e_x, np.cos(g) * e_x + np.sin(g) * e_r, -e_t
+    moment = np.zeros(3)
+    for i in range(disk.n_radial):
+        s = state.sectors[i, j]
+        q = 0.5 * rotor.air_density * disk.chord[i] * disk.ds[i] * s[bemt.OUT_W] ** 2
+        force = q * (s[bemt.OUT_CN] * disk.e_n[i, j] + s[bemt.OUT_CT] * e_t)
+        moment += np.cross(disk.positions[i, j] - rotor.hub_radius * z_c, force)
+    np.testing.assert_allclose([root[0], root[1]], [moment @ x_c, moment @ y_c], rtol=1e-10)
+    straight_arm = [np.sum(0.5 * rotor.air_density * disk.chord * disk.ds * (disk.r - rotor.hub_radius)
+                           * state.sectors[:, j, bemt.OUT_W] ** 2 * state.sectors[:, j, bemt.OUT_CN])]
+    assert abs(straight_arm[0] - root[1]) > 1e-6 * abs(root[1])  # the curvature is not negligible here

@@ -69,6 +69,8 @@ class DiskArrays(NamedTuple):
     alpha0: float         # first angle of the grid [rad]
     inv_dalpha: float     # inverse grid step [1/rad]
     root_arm: np.ndarray  # (N_r,) distance of the station from the blade root along the pitch axis [m]
+    flap_arm: np.ndarray  # (N_r,) arm of the normal force about y_c: root_arm cos(d) - precurve sin(d) [m]
+    edge_arm_normal: np.ndarray  # (N_r,) arm of the normal force about x_c: y_c offset times sin(d) [m]
     threads: int          # > 1: the stations are solved in parallel (numba's pool), the loads summed in order
 
 
@@ -211,8 +213,23 @@ class RotorDisk:
         return DiskArrays(self.r, self.ds, self.chord, self.twist, self.sigma_p, self.c_tip, self.c_hub,
                           axis_ratio, sweep_inflow, self.e_n, self.e_t, self.positions,
                           float(rotor.n_blades), float(rotor.air_density),
-                          p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha), self.r - rotor.hub_radius,
+                          p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha), *self.root_arms(),
                           int(self.threads))
+
+    def root_arms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Arms of a station's loads about the blade root in the blade's coned frame
+        (x_c the coned surface's normal, y_c against the motion, z_c the straight pitch
+        axis): (root_arm, flap_arm, edge_arm_normal). A curved station sits at x_c = its
+        precurve and y_c = minus its in-plane offset, and its normal force leans by
+        d = local cone - precone towards z_c, so (p x F) gives M_yc = F_n (z cos d - x sin d)
+        and M_xc = F_t z + F_n y sin d; a straight blade has d = x = y = 0."""
+        gamma = self.rotor.cone_angle
+        arm = self.r - self.rotor.hub_radius
+        lean = self.cone - gamma
+        precurve = self.axial_offset * math.cos(gamma) + self.axis_distance * math.sin(gamma)
+        if not self.is_curved:
+            return arm, arm.copy(), np.zeros(self.n_radial)
+        return arm, arm * np.cos(lean) - precurve * np.sin(lean), -self.in_plane_offset * np.sin(lean)
 
     def inflow_state(self) -> InflowState:
         """A fresh state of the inflow model for this disk."""
@@ -391,8 +408,8 @@ def blade_root_aero(psi, disk, sectors, root):
 
     A blade's load per length is its sector's times N_theta / B (a sector carries B / N_theta
     of the annulus, Eq. 5), taken linearly in azimuth between the two sectors whose centres
-    bracket the blade; the arms run along the pitch axis from the root (a curved blade's
-    offsets from it are left out of these moments)."""
+    bracket the blade; the arms are :meth:`RotorDisk.root_arms` (a curved blade's precurve,
+    presweep and local cone included)."""
     n_r, n_t = sectors.shape[0], sectors.shape[1]
     n_b = int(disk.n_blades)
     two_pi = 2.0 * math.pi
@@ -408,11 +425,13 @@ def blade_root_aero(psi, disk, sectors, root):
         edge = 0.0
         flap = 0.0
         for i in range(n_r):
-            q = 0.5 * disk.rho * disk.chord[i] * disk.ds[i] * disk.root_arm[i]
+            q = 0.5 * disk.rho * disk.chord[i] * disk.ds[i]
             w0 = sectors[i, j0, bemt.OUT_W]
             w1 = sectors[i, j1, bemt.OUT_W]
-            flap += q * ((1.0 - w) * w0 * w0 * sectors[i, j0, bemt.OUT_CN] + w * w1 * w1 * sectors[i, j1, bemt.OUT_CN])
-            edge += q * ((1.0 - w) * w0 * w0 * sectors[i, j0, bemt.OUT_CT] + w * w1 * w1 * sectors[i, j1, bemt.OUT_CT])
+            normal = (1.0 - w) * w0 * w0 * sectors[i, j0, bemt.OUT_CN] + w * w1 * w1 * sectors[i, j1, bemt.OUT_CN]
+            tangential = (1.0 - w) * w0 * w0 * sectors[i, j0, bemt.OUT_CT] + w * w1 * w1 * sectors[i, j1, bemt.OUT_CT]
+            flap += q * disk.flap_arm[i] * normal
+            edge += q * disk.root_arm[i] * tangential + q * disk.edge_arm_normal[i] * normal
         root[2 * b] = edge
         root[2 * b + 1] = flap
 
