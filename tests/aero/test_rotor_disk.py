@@ -51,10 +51,17 @@ def test_stations_solved_in_parallel_give_the_same_loads_bit_for_bit(iea15):
     """threads > 1 (issue 15): the stations are solved on numba's pool and their loads
     summed in the serial order, so a warm-started sequence of solves in sheared inflow gives
     exactly the serial numbers (and the same residual evaluations), not merely close ones."""
-    from fowtsim._numerics import set_threads
-    from fowtsim.aero.rotor import BemtState
+    import numba
+    import pytest
 
+    from fowtsim._numerics import set_threads
+    from fowtsim.aero.rotor import BemtState, ParallelDiskArrays
+
+    if int(numba.config.NUMBA_NUM_THREADS) < 2:
+        pytest.skip("numba's pool has one thread on this machine")
     disk = RotorDisk.from_rotor(iea15.rotor, 50, 36)
+    assert isinstance(disk.with_threads(2).arrays(), ParallelDiskArrays)
+    assert not isinstance(disk.arrays(), ParallelDiskArrays)
     wind = steady_inflow(disk, 11.0, shear_exponent=0.2)
     results = {}
     for threads in (1, 2):

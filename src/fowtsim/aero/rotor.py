@@ -34,7 +34,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fowtsim._numerics import njit, prange
+from fowtsim._numerics import dispatch_on_first, njit, prange
 from fowtsim._numerics.wrench import add_force
 from fowtsim.aero import bemt
 from fowtsim.aero.dynamic_inflow import (MODE_QUASI_STEADY, DynamicInflow, InflowState, begin_step, end_step,
@@ -71,7 +71,14 @@ class DiskArrays(NamedTuple):
     root_arm: np.ndarray  # (N_r,) distance of the station from the blade root along the pitch axis [m]
     flap_arm: np.ndarray  # (N_r,) arm of the normal force about y_c: root_arm cos(d) - precurve sin(d) [m]
     edge_arm_normal: np.ndarray  # (N_r,) arm of the normal force about x_c: y_c offset times sin(d) [m]
-    threads: int          # > 1: the stations are solved in parallel (numba's pool), the loads summed in order
+
+
+class ParallelDiskArrays(DiskArrays):
+    """:class:`DiskArrays` of a disk solved on several threads (:meth:`RotorDisk.with_threads`):
+    only for this class does numba compile the parallel station solve into a loop, so a
+    one-thread run neither compiles it nor starts numba's thread pool."""
+
+    __slots__ = ()
 
 
 class BemtMemory(NamedTuple):
@@ -210,11 +217,11 @@ class RotorDisk:
         # a straight blade: exactly cos(precone), so V_y is Omega r cos(precone) as Eq. (3) writes it
         axis_ratio = self.axis_distance / self.r if self.is_curved else np.full(self.n_radial,
                                                                                  math.cos(rotor.cone_angle))
-        return DiskArrays(self.r, self.ds, self.chord, self.twist, self.sigma_p, self.c_tip, self.c_hub,
-                          axis_ratio, sweep_inflow, self.e_n, self.e_t, self.positions,
-                          float(rotor.n_blades), float(rotor.air_density),
-                          p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha), *self.root_arms(),
-                          int(self.threads))
+        cls = ParallelDiskArrays if self.threads > 1 else DiskArrays
+        return cls(self.r, self.ds, self.chord, self.twist, self.sigma_p, self.c_tip, self.c_hub,
+                   axis_ratio, sweep_inflow, self.e_n, self.e_t, self.positions,
+                   float(rotor.n_blades), float(rotor.air_density),
+                   p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha), *self.root_arms())
 
     def root_arms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Arms of a station's loads about the blade root in the blade's coned frame
@@ -336,6 +343,25 @@ def _solve_stations_parallel(wind, omega, pitch, disk, memory, warm):
     return n_eval
 
 
+def solve_stations_first(disk, wind, omega, pitch, memory, warm):
+    """Solve every station before the loads are summed and return the residual
+    evaluations (a :class:`ParallelDiskArrays`: on numba's threads), or -1: the stations are
+    solved one by one as the loads are summed (:class:`DiskArrays`). Compiled code only."""
+    raise NotImplementedError("compiled code only")
+
+
+def _stations_in_the_loads_loop(disk, wind, omega, pitch, memory, warm):
+    return -1
+
+
+def _stations_in_parallel(disk, wind, omega, pitch, memory, warm):
+    return _solve_stations_parallel(wind, omega, pitch, disk, memory, warm)
+
+
+dispatch_on_first(solve_stations_first, {DiskArrays: _stations_in_the_loads_loop,
+                                         ParallelDiskArrays: _stations_in_parallel})
+
+
 @njit
 def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
     """BEMT over all sectors and the sum of their loads about the apex (Eqs. 5-6).
@@ -361,8 +387,10 @@ def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
     n_t = disk.e_t.shape[0]
     for k in range(6):
         hub[k] = 0.0
-    parallel = disk.threads > 1
-    n_eval = _solve_stations_parallel(wind, omega, pitch, disk, memory, warm) if parallel else 0
+    n_eval = solve_stations_first(disk, wind, omega, pitch, memory, warm)
+    parallel = n_eval >= 0
+    if not parallel:
+        n_eval = 0
     dynamic = inflow.mode != MODE_QUASI_STEADY
     old, new, h, tau1 = 0, 1, 0.0, 0.0
     if dynamic:

@@ -270,7 +270,6 @@ def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
     {"case", "status", "message"}; a failure is written to ``<name>_failed.json``."""
     from fowtsim.cases.runner import simulate
 
-    os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     case = parse_case(json.loads(case_json), source)
     out = Path(out_dir)
     failed = out / f"{case.name}_failed.json"
@@ -392,8 +391,10 @@ def _run_sweep(cases, out: Path, *, workers, serial, scheduler, retry_failed, pr
 
         # one thread per worker, BLAS included (inherited by the worker processes): two
         # workers each running two OpenBLAS threads on two cores made a turbulence field's
-        # Cholesky factors five times slower; the factors are the same either way
-        for var in ("NUMBA_NUM_THREADS", "OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        # Cholesky factors five times slower; the factors are the same either way. numba's
+        # pool size goes to the workers only: changed in this process after numba started
+        # its pool, numba refuses to compile anything more
+        for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
             os.environ.setdefault(var, "1")
         if not logging.getLogger().isEnabledFor(logging.INFO):
             logging.getLogger("distributed").setLevel(logging.WARNING)
@@ -401,7 +402,7 @@ def _run_sweep(cases, out: Path, *, workers, serial, scheduler, retry_failed, pr
             cluster, client = None, Client(scheduler)
         else:
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=None)
+                                   dashboard_address=None, env={"NUMBA_NUM_THREADS": "1"})
             client = Client(cluster)
         try:
             futures = client.map(run_case_file, [c.case.model_dump_json(by_alias=True) for c in todo],
