@@ -230,12 +230,12 @@ class RotorDisk:
         precurve and y_c = minus its in-plane offset, and its normal force leans by
         d = local cone - precone towards z_c, so (p x F) gives M_yc = F_n (z cos d - x sin d)
         and M_xc = F_t z + F_n y sin d; a straight blade has d = x = y = 0."""
-        gamma = self.rotor.cone_angle
         arm = self.r - self.rotor.hub_radius
-        lean = self.cone - gamma
-        precurve = self.axial_offset * math.cos(gamma) + self.axis_distance * math.sin(gamma)
         if not self.is_curved:
             return arm, arm.copy(), np.zeros(self.n_radial)
+        gamma = self.rotor.cone_angle
+        lean = self.cone - gamma
+        precurve = self.axial_offset * math.cos(gamma) + self.axis_distance * math.sin(gamma)
         return arm, arm * np.cos(lean) - precurve * np.sin(lean), -self.in_plane_offset * np.sin(lean)
 
     def inflow_state(self) -> InflowState:
