@@ -7,7 +7,9 @@ with ``real_time_factor`` and ``loop_s`` (the compiled time loop), ``setup_s`` (
 wind field, waves and hydrodynamics packing) and ``peak_memory_gb``; with
 ``--dynamic-inflow`` the same hour also runs with the rotor's dynamic inflow (issue 12)
 and the line adds ``real_time_factor_dynamic_inflow`` and ``dynamic_inflow_cost`` (the
-loop's time with it over the time without, minus 1). ``end_to_end_s``: the same hour as a
+loop's time with it over the time without, minus 1); with ``--unsteady-aero`` likewise
+with the unsteady airfoil model (``real_time_factor_unsteady_aero``, ``unsteady_aero_cost``).
+``end_to_end_s``: the same hour as a
 user runs it, ``fowtsim.simulate`` of ``examples/floating/dlc16_12mps_modified.yaml``
 from the case file to the written NetCDF and statistics, the turbulence generated (the
 wind-field cache off); ``end_to_end_cached_s`` the same with the field from the cache
@@ -30,6 +32,7 @@ os.environ.setdefault("NUMBA_NUM_THREADS", str(THREADS))
 
 from fowtsim._numerics import set_threads  # noqa: E402
 from fowtsim.aero.dynamic_inflow import DynamicInflow  # noqa: E402
+from fowtsim.aero.unsteady_airfoil import UnsteadyAirfoil  # noqa: E402
 from fowtsim.cases.control_study import control_schedule  # noqa: E402
 from fowtsim.control.strategies import PaperController, strategy  # noqa: E402
 from fowtsim.io.platforms import load_platform  # noqa: E402
@@ -84,6 +87,13 @@ def main() -> dict:
         result.update(real_time_factor_dynamic_inflow=duration / loop_di, loop_s_dynamic_inflow=loop_di,
                       dynamic_inflow_cost=loop_di / loop_s - 1.0,
                       pitch_std_deg_dynamic_inflow=float(ds_di.PtfmPitch.sel(time=slice(300, None)).std()))
+    if "--unsteady-aero" in sys.argv:
+        unsteady = disk.with_airfoil(UnsteadyAirfoil("hgm"))
+        simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt), unsteady)
+        loop_ua, ds_ua = simulate(model, unsteady)
+        result.update(real_time_factor_unsteady_aero=duration / loop_ua, loop_s_unsteady_aero=loop_ua,
+                      unsteady_aero_cost=loop_ua / loop_s - 1.0,
+                      pitch_std_deg_unsteady_aero=float(ds_ua.PtfmPitch.sel(time=slice(300, None)).std()))
     result.update(end_to_end())
     print(f"1 h coupled, dt {dt:.4f} s ({steps} steps), {disk.n_radial} x {disk.n_azimuth} disk, "
           f"{result['wave_components']} wave components, {result['drag_strips']} strips: loop {loop_s:.1f} s "

@@ -8,7 +8,7 @@ comparison is the `openfast` study of `fowtsim reproduce --openfast-dir DIR`.
 
 REFERENCE_DIR holds caseX-stats_last300.json and caseX-key_channels.csv.gz (default:
 ../shared/validation/openfast next to the repository). Prints a JSON line last with the
-relative differences of the standard deviations.
+relative differences of the standard deviations and the means, keyed by the fowtsim case.
 """
 
 from __future__ import annotations
@@ -33,8 +33,8 @@ def main(ref_dir: Path) -> dict:
               f"{'amp 0.1Hz':>9s} {'OpenFAST':>9s}")
         for ours, (mean, ref_mean, std, ref_std, amp, ref_amp) in table.items():
             diff = std / ref_std - 1.0
-            summary[f"{of_case}_{ours}_std"] = round(diff, 4)
-            summary[f"{of_case}_{ours}_mean"] = round(mean / ref_mean - 1.0, 4)
+            summary[f"{name}_{ours}_std"] = round(diff, 4)
+            summary[f"{name}_{ours}_mean"] = round(mean / ref_mean - 1.0, 4)
             print(f"{ours:10s} {mean:10.3f} {ref_mean:10.3f} {std:9.4f} {ref_std:9.4f} {100 * diff:+6.1f}% "
                   f"{amp:9.4f} {ref_amp:9.4f}")
     print(json.dumps(summary))

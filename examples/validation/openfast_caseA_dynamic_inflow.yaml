@@ -1,8 +1,9 @@
 # OpenFAST v5.0 reference case A (../shared/validation/openfast/): the deck as it ships,
 # AeroDyn with dynamic inflow (DBEMT_Mod 2); otherwise as case A2 (openfast_caseA2_quasi_steady.yaml).
-# OpenFAST's case A also runs unsteady airfoil aerodynamics (UA_Mod 3) and the tower's
-# potential flow, shadow and drag, which fowtsim does not model: docs/validation.md says
-# what they change (cases A1 and A2 of the reference).
+# Dynamic inflow alone: OpenFAST's case A also runs unsteady airfoil aerodynamics (UA_Mod 3)
+# and the tower's potential flow, shadow and drag. With fowtsim's unsteady airfoil model
+# as well: openfast_caseA_dynamic_inflow_unsteady_aero.yaml; docs/validation.md says what
+# each part is worth.
 kind: floating-turbine
 name: openfast_caseA_dynamic_inflow
 mass: deck

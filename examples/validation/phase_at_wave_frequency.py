@@ -8,7 +8,7 @@ aerodynamics) from a weaker one, which a standard deviation cannot.
 
 REFERENCE_DIR (default ../shared/validation/openfast next to the repository) holds the
 caseX-key_channels.csv.gz files; RUN.nc are fowtsim results of this folder's case files
-(default: both cases are run first, about 30 s).
+(default: the four cases are run first, about a minute).
 """
 
 from __future__ import annotations
@@ -50,9 +50,10 @@ def main(ref_dir: Path, runs: list[Path]) -> dict[str, dict[str, complex]]:
         import tempfile
 
         import fowtsim
+        from fowtsim.cases.openfast_comparison import OPENFAST_CASES
 
         out = Path(tempfile.mkdtemp(prefix="phase_"))
-        for name in ("openfast_caseA2_quasi_steady", "openfast_caseA_dynamic_inflow"):
+        for name in OPENFAST_CASES:
             fowtsim.simulate(HERE / f"{name}.yaml", out)
         runs = sorted(out.glob("*.nc"))
     for path in runs:

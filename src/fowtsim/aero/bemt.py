@@ -232,8 +232,9 @@ def sector_at_induction(vx, vy, u, v, theta, polars, qs, out):
     """The sector's solution ``out`` when its induced velocities are given (u axial, v
     tangential, as the dynamic inflow sets them) instead of solved for: inflow angle
     phi = atan2(V_x - u, V_y + v) (Eq. 3 with a = u / V_x, a' = v / V_y), Eqs. (4), (7),
-    (8). ``qs`` is the quasi-steady solution of the sector. Writes phi, alpha, W, Cn
-    and Ct (what the loads read; the induced velocities are the filter's)."""
+    (8). ``qs`` is the quasi-steady solution of the sector. Writes phi, alpha, W, Cn,
+    Ct, sin and cos of phi (what the loads and the unsteady airfoil read; the induced
+    velocities are the filter's)."""
     ux = vx - u
     uy = vy + v
     w = math.sqrt(ux * ux + uy * uy)
@@ -255,6 +256,8 @@ def sector_at_induction(vx, vy, u, v, theta, polars, qs, out):
     out[OUT_W] = w
     out[OUT_CN] = cn
     out[OUT_CT] = ct
+    out[OUT_SIN] = sphi
+    out[OUT_COS] = cphi
 
 
 @njit

@@ -170,7 +170,16 @@ def begin_step(t, state, restart):
     step's start. Returns (slot of the step's start, slot to write, h, tau1); h < 0
     means the filter starts (``restart`` or never started): its state is set to the
     steady solution."""
-    clock = state.clock
+    return advance_clock(t, state.clock, restart)
+
+
+@njit
+def advance_clock(t, clock, restart):
+    """The two-slot clock of a rotor state (the filter's here, the unsteady airfoil's):
+    (slot of the step's start, slot to write, h, the carried value at the step's start)
+    at time t; a time later than the newest evaluation commits it, with the carried
+    value (``clock[5]``, written by the evaluation) as the step's start (``clock[4]``).
+    h < 0: the state starts (``restart``, or never started)."""
     if restart or clock[_K_READY] == 0.0:
         clock[_K_READY] = 0.0
         clock[_K_SLOT] = 0.0

@@ -40,6 +40,8 @@ from fowtsim.aero import bemt
 from fowtsim.aero.dynamic_inflow import (MODE_QUASI_STEADY, DynamicInflow, InflowState, begin_step, end_step,
                                          filter_station)
 from fowtsim.aero.polars import DEFAULT_ALPHA_STEP_DEG, PolarTable, StationPolars, tabulate_polars
+from fowtsim.aero.unsteady_airfoil import (MODE_STEADY, AirfoilState, UnsteadyAirfoil, airfoil_station,
+                                           begin_airfoil_step, end_airfoil_step)
 from fowtsim.model.choices import BLADE_GEOMETRIES
 from fowtsim.model.rotor import ModelError, Rotor
 
@@ -118,6 +120,7 @@ class RotorDisk:
     e_n : (N_r, N_theta, 3) normal of the locally coned surface, cos(cone) e_x + sin(cone) e_r.
     positions : (N_r, N_theta, 3) sector mid-points relative to the apex, shaft frame [m].
     inflow : the inflow model (quasi-steady or dynamic).
+    airfoil : the blade sections' aerodynamics (static polars or unsteady).
     """
 
     rotor: Rotor
@@ -142,6 +145,7 @@ class RotorDisk:
     positions: np.ndarray
     inflow: DynamicInflow = DynamicInflow()
     threads: int = 1
+    airfoil: UnsteadyAirfoil = UnsteadyAirfoil()
 
     @property
     def n_radial(self) -> int:
@@ -203,6 +207,10 @@ class RotorDisk:
         """The same disk with another inflow model."""
         return replace(self, inflow=inflow)
 
+    def with_airfoil(self, airfoil: UnsteadyAirfoil) -> "RotorDisk":
+        """The same disk with another model of the blade sections' aerodynamics."""
+        return replace(self, airfoil=airfoil)
+
     def with_threads(self, threads: int) -> "RotorDisk":
         """The same disk solved on ``threads`` threads (the stations in parallel; the loads
         are summed in the same order, so every result is the same bit for bit). The
@@ -241,6 +249,10 @@ class RotorDisk:
     def inflow_state(self) -> InflowState:
         """A fresh state of the inflow model for this disk."""
         return self.inflow.state(self.axis_distance, self.n_azimuth)
+
+    def airfoil_state(self) -> AirfoilState:
+        """A fresh state of the unsteady airfoil model for this disk."""
+        return self.airfoil.state(self.polars, self.chord, self.n_azimuth)
 
     def sector_positions(self) -> np.ndarray:
         """Sector mid-points relative to the apex in the shaft frame, (N_r, N_theta, 3) [m]."""
@@ -363,12 +375,12 @@ dispatch_on_first(solve_stations_first, {DiskArrays: _stations_in_the_loads_loop
 
 
 @njit
-def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
+def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm, hub):
     """BEMT over all sectors and the sum of their loads about the apex (Eqs. 5-6).
 
     Parameters
     ----------
-    t : time [s] (the dynamic inflow's clock).
+    t : time [s] (the dynamic inflow's and the unsteady airfoil's clock).
     wind : (N_r, N_theta, 3) relative inflow (wind minus structural velocity of the
         sector point, without rotation) in the shaft frame [m/s].
     omega, pitch : rotor speed [rad/s], collective blade pitch [rad].
@@ -377,6 +389,9 @@ def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
     inflow : :class:`fowtsim.aero.dynamic_inflow.InflowState`; with a dynamic model the
         loads come from the filtered induction (a cold solve restarts the filter at the
         steady solution).
+    airfoil : :class:`fowtsim.aero.unsteady_airfoil.AirfoilState`; with the unsteady
+        model the loads come from its coefficients at the sectors' angles of attack
+        (a cold solve restarts it at the steady solution).
     warm : start from the previous solution.
     hub : (6,) Fx, Fy, Fz, Mx, My, Mz about the apex in the shaft frame [N, N m], written.
 
@@ -392,9 +407,15 @@ def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
     if not parallel:
         n_eval = 0
     dynamic = inflow.mode != MODE_QUASI_STEADY
+    unsteady = airfoil.mode != MODE_STEADY
     old, new, h, tau1 = 0, 1, 0.0, 0.0
     if dynamic:
         old, new, h, tau1 = begin_step(t, inflow, not warm)
+    ua_old, ua_new, ua_h, pitch_rate = 0, 1, 0.0, 0.0
+    if unsteady:
+        ua_old, ua_new, ua_h, pitch_old = begin_airfoil_step(t, airfoil, not warm, pitch)
+        if ua_h > 0.0:
+            pitch_rate = (pitch - pitch_old) / ua_h
     a_sum = 0.0
     u0_sum = 0.0
     # loads (and the dynamic filter's means) are summed station by station in one order,
@@ -405,25 +426,41 @@ def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, warm, hub):
         slab = i if parallel else 0
         if not parallel:
             n_eval += _solve_one_station(i, slab, wind, omega, pitch, disk, memory, warm)
-        if not dynamic:
-            _add_station_loads(i, disk, sectors, hub)
-            continue
-        # the filtered induction of this station, then its loads from it
-        filter_station(i, sectors[i], inflow, old, new, h, tau1)
-        w_dyn, out = inflow.w, inflow.sectors
-        vx = work[slab, :, bemt.N_WORK]
-        vy = work[slab, :, bemt.N_WORK + 1]
         polars = StationPolars(disk.cl, disk.cd, i, disk.alpha0, disk.inv_dalpha)
-        theta = disk.twist[i] + pitch
-        for j in range(n_t):
-            a_sum += sectors[i, j, bemt.OUT_A]
-            u0_sum += vx[j]
-            bemt.sector_at_induction(vx[j], vy[j], w_dyn[new, i, j, 0], w_dyn[new, i, j, 1], theta, polars,
-                                     sectors[i, j], out[i, j])
-        _add_station_loads(i, disk, out, hub)
+        station = sectors
+        if dynamic:
+            # the filtered induction of this station, then its loads from it
+            filter_station(i, sectors[i], inflow, old, new, h, tau1)
+            w_dyn, out = inflow.w, inflow.sectors
+            vx = work[slab, :, bemt.N_WORK]
+            vy = work[slab, :, bemt.N_WORK + 1]
+            theta = disk.twist[i] + pitch
+            for j in range(n_t):
+                a_sum += sectors[i, j, bemt.OUT_A]
+                u0_sum += vx[j]
+                bemt.sector_at_induction(vx[j], vy[j], w_dyn[new, i, j, 0], w_dyn[new, i, j, 1], theta, polars,
+                                         sectors[i, j], out[i, j])
+            station = out
+        if unsteady:
+            airfoil_station(i, station[i], airfoil, ua_old, ua_new, ua_h, omega, pitch_rate, polars)
+            station = airfoil.sectors
+        _add_station_loads(i, disk, station, hub)
     if dynamic:
         end_step(inflow, a_sum / (n_r * n_t), u0_sum / (n_r * n_t))
+    if unsteady:
+        end_airfoil_step(airfoil)
     return n_eval
+
+
+@njit
+def load_sectors(memory, inflow, airfoil):
+    """The sector solutions the loads were summed from (:func:`disk_loads_kernel`): the
+    unsteady airfoil's, the dynamic inflow's or the BEMT's own."""
+    if airfoil.mode != MODE_STEADY:
+        return airfoil.sectors
+    if inflow.mode != MODE_QUASI_STEADY:
+        return inflow.sectors
+    return memory.sectors
 
 
 @njit
@@ -465,6 +502,7 @@ def blade_root_aero(psi, disk, sectors, root):
 
 
 _STEADY_INFLOW = DynamicInflow()  # steady loads: the induction in equilibrium with them
+_STEADY_AIRFOIL = UnsteadyAirfoil()  # and the sections on their static polars
 
 
 def disk_loads(disk: RotorDisk, wind: np.ndarray, omega: float, pitch: float,
@@ -486,6 +524,7 @@ def disk_loads(disk: RotorDisk, wind: np.ndarray, omega: float, pitch: float,
         state = BemtState.empty(disk)
     hub = np.zeros(6)
     state.n_evals = disk_loads_kernel(0.0, wind, float(omega), float(pitch), disk.arrays(), state.memory(),
-                                      _STEADY_INFLOW.state(disk.axis_distance, 0), state.warm, hub)
+                                      _STEADY_INFLOW.state(disk.axis_distance, 0),
+                                      _STEADY_AIRFOIL.state(disk.polars, disk.chord, 0), state.warm, hub)
     state.warm = True
     return hub

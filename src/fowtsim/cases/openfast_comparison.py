@@ -1,7 +1,8 @@
 """fowtsim against the OpenFAST v5.0 reference runs of the IEA-15 UMaineSemi deck
-(docs/validation.md): the two fowtsim cases that reproduce OpenFAST's cases A2
-(quasi-steady inflow) and A (dynamic inflow), and per channel the mean, the standard
-deviation and the amplitude at the wave frequency over the last 300 s beside OpenFAST's.
+(docs/validation.md): the fowtsim cases that reproduce OpenFAST's cases A2 (quasi-steady
+inflow), A1 (with unsteady airfoil aerodynamics) and A (dynamic inflow, with and without
+the unsteady airfoil), and per channel the mean, the standard deviation and the amplitude
+at the wave frequency over the last 300 s beside OpenFAST's.
 
 The reference folder holds ``caseX-stats_last300.json`` and ``caseX-key_channels.csv.gz``
 per OpenFAST case (``../shared/validation/openfast`` here).
@@ -18,8 +19,17 @@ from fowtsim.cases.schema import parse_case
 from fowtsim.cases.sweep import SweepCase
 from fowtsim.io.errors import InputFileError
 
-# fowtsim case name -> the OpenFAST case it reproduces (examples/validation/<name>.yaml)
-OPENFAST_CASES = {"openfast_caseA2_quasi_steady": "A2", "openfast_caseA_dynamic_inflow": "A"}
+# fowtsim case name -> (the OpenFAST case it is compared with, rotor.inflow,
+# rotor.unsteady_aero, whether it models that case's rotor: the accuracy target is
+# checked on those; dynamic inflow alone shows what the unsteady airfoil adds)
+# (examples/validation/<name>.yaml)
+OPENFAST_RUNS = {
+    "openfast_caseA2_quasi_steady": ("A2", "quasi-steady", "none", True),
+    "openfast_caseA1_unsteady_aero": ("A1", "quasi-steady", "hgm", True),
+    "openfast_caseA_dynamic_inflow": ("A", "dynamic", "none", False),
+    "openfast_caseA_dynamic_inflow_unsteady_aero": ("A", "dynamic", "hgm", True),
+}
+OPENFAST_CASES = {name: run[0] for name, run in OPENFAST_RUNS.items()}
 # fowtsim channel -> OpenFAST channel and its unit's factor to fowtsim's; the thrust:
 # AeroDyn's aerodynamic RtFldFxh, and ElastoDyn's shaft RotThrust (weight and inertia too)
 CHANNELS = {"PtfmPitch": ("PtfmPitch", 1.0), "RotSpeed": ("RotSpeed", 1.0), "BldPitch1": ("BldPitch1", 1.0),
@@ -31,16 +41,20 @@ WINDOW = 300.0  # s: the last 300 s of 600
 
 def openfast_cases() -> list[SweepCase]:
     """The deck's own mass and quadratic drag, the curved blade, ROSCO on the hub-height
-    wind, dt 0.025 s as OpenFAST; quasi-steady inflow (A2) and dynamic inflow (A)."""
+    wind, dt 0.025 s as OpenFAST; the rotor models of :data:`OPENFAST_RUNS`."""
     base = {"kind": "floating-turbine", "mass": "deck", "duration": "600 s", "dt": "0.025 s",
             "waves": {"kind": "regular", "height": "5 m", "period": "10 s"},
             "wind": {"kind": "steady", "mean": "12 m/s", "shear": 0.0}, "hydro": {"drag": "quadratic"},
             "rotor": {"blade": "curved"}, "control": {"strategy": "rosco", "wind_signal": "hub"},
             "output": {"statistics_after": "300 s"}}
     cases = []
-    for name, inflow in zip(OPENFAST_CASES, ("quasi-steady", "dynamic")):
-        data = {**base, "name": name, "rotor": {**base["rotor"], "inflow": inflow}}
-        cases.append(SweepCase(name, {"rotor.inflow": inflow}, parse_case(data)))
+    for name, (_, inflow, unsteady_aero, _) in OPENFAST_RUNS.items():
+        rotor = {**base["rotor"], "inflow": inflow}
+        if unsteady_aero != "none":
+            rotor["unsteady_aero"] = unsteady_aero
+        data = {**base, "name": name, "rotor": rotor}
+        cases.append(SweepCase(name, {"rotor.inflow": inflow, "rotor.unsteady_aero": unsteady_aero},
+                               parse_case(data)))
     return cases
 
 

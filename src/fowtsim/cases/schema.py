@@ -31,8 +31,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 from fowtsim.cases.units import Angle, Force, Length, Moment, Speed, Time
 from fowtsim.io.errors import InputFileError, require_file
 from fowtsim.model.choices import (BLADE_GEOMETRIES, CONTROL_STRATEGIES, DRAG_MODELS, HYDRO_DATABASES, INFLOW_MODELS,
-                                   MASS_PRESETS, MAX_MEAN_WIND_SPEED, MOORING_MODELS, TURBULENCE_CLASSES, WAVE_KINDS,
-                                   WIND_KINDS, WIND_SIGNALS)
+                                   MASS_PRESETS, MAX_MEAN_WIND_SPEED, MOORING_MODELS, TURBULENCE_CLASSES,
+                                   UNSTEADY_AERO_MODELS, WAVE_KINDS, WIND_KINDS, WIND_SIGNALS)
 
 
 # the coarsest step of a case with waves: 20 per wave period (regular) or peak period
@@ -186,6 +186,10 @@ class Rotor(_Strict):
     tau1: Time | None = Field(None, ge=0.0, description="dynamic inflow time constant tau1 [s]: default from the "
                                                         "operating point at every step (DBEMT_Mod 2); a value "
                                                         "keeps it constant (DBEMT_Mod 1)")
+    unsteady_aero: Literal[UNSTEADY_AERO_MODELS] = Field(
+        "none", description="blade-section aerodynamics: static polars (the paper), or the Hansen-Gaunaa-Madsen "
+                            "unsteady airfoil model (hgm: AeroDyn's UA_Mod 4; loads only, the induction keeps the "
+                            "static polars as in AeroDyn)")
 
     @model_validator(mode="after")
     def _tau1_needs_dynamic(self) -> Rotor:

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from fowtsim.cases.control_study import control_schedule
 from fowtsim.aero.dynamic_inflow import DynamicInflow
+from fowtsim.aero.unsteady_airfoil import UnsteadyAirfoil
 from fowtsim.cases.schema import Control, Rotor as RotorOptions, Wind, strategy_overrides
 from fowtsim.control.schedule import ControlError
 from fowtsim.control.strategies import PaperController, strategy
@@ -50,14 +51,16 @@ def strategy_parameters(c: Control):
 def turbine_schedule(turbine, c: Control, rotor: RotorOptions, threads: int = 1):
     """(controller schedule, operating schedule, disk) tuned as the strategy asks, for the
     case's rotor options (discretisation, blade geometry, inflow model: the schedule is
-    steady, so the inflow model only joins the disk the time loop runs); ``threads`` the
+    steady, so the inflow and unsteady airfoil models only join the disk the time loop
+    runs); ``threads`` the
     disk the time loop runs is solved on (an execution choice: same results)."""
     params = strategy_parameters(c)
     tuning = {} if params is None else dict(pitch_tuning=(params.pitch_omega, params.pitch_zeta),
                                             torque_tuning=(params.torque_omega, params.torque_zeta))
     cs, schedule, disk = control_schedule(turbine, rotor.n_radial, rotor.n_azimuth, blade_geometry=rotor.blade,
                                           **tuning)
-    return cs, schedule, disk.with_inflow(DynamicInflow(rotor.inflow, rotor.tau1)).with_threads(threads)
+    disk = disk.with_inflow(DynamicInflow(rotor.inflow, rotor.tau1)).with_airfoil(UnsteadyAirfoil(rotor.unsteady_aero))
+    return cs, schedule, disk.with_threads(threads)
 
 
 def build_controller(c: Control, dt: float, turbine, schedule, source: Path | None):

@@ -30,6 +30,8 @@ CONTROL_STRATEGIES = (*PAPER_STRATEGIES, "rosco", "python")
 BLADE_GEOMETRIES = ("straight", "curved")
 # the rotor's induction: quasi-steady BEMT (the paper), or Øye's dynamic inflow (fowtsim.aero.dynamic_inflow)
 INFLOW_MODELS = ("quasi-steady", "dynamic")
+# the blade sections: static polars (the paper), or Hansen-Gaunaa-Madsen unsteady aerodynamics (fowtsim.aero.unsteady_airfoil)
+UNSTEADY_AERO_MODELS = ("none", "hgm")
 
 # IEC 61400-1 class I reference wind speed V_ref [m/s]: no operating condition of any class
 # lies above it (cut-out is 25 m/s for the IEA 15 MW); a larger mean wind is a typing error

@@ -133,7 +133,7 @@ class FixedTurbine:
         name = self.controller.name
         ds.attrs.update(turbine=self.turbine.name, strategy=name, wind_signal=self.wind_signal, dt=self.dt,
                         n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth, inflow=self.disk.inflow.model,
-                        blade_geometry=self.disk.geometry)
+                        blade_geometry=self.disk.geometry, unsteady_aero=self.disk.airfoil.model)
         return ds
 
     def drivetrain(self) -> Drivetrain:

@@ -319,7 +319,7 @@ class FloatingTurbine:
         meta.update(turbine=self.turbine.name, strategy=self.controller.name, wind_signal=self.wind_signal,
                     thrust_ramp=self.thrust_ramp, n_radial=self.disk.n_radial, n_azimuth=self.disk.n_azimuth,
                     inflow=self.disk.inflow.model, blade_geometry=self.disk.geometry,
-                    platform=model.platform.name, waves=model.waves.description, dt=model.dt,
+                    unsteady_aero=self.disk.airfoil.model, platform=model.platform.name, waves=model.waves.description, dt=model.dt,
                     drag_model=model.drag_model, mooring_model=model.mooring_model)
         return run, meta
 

@@ -23,8 +23,9 @@ from fowtsim._numerics import njit, rotation_xyz
 from fowtsim._numerics.wrench import add_force
 from fowtsim.errors import ModelError
 from fowtsim.aero.dynamic_inflow import InflowState
-from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY
-from fowtsim.aero.rotor import BemtMemory, BemtState, DiskArrays, RotorDisk, blade_root_aero, disk_loads_kernel
+from fowtsim.aero.rotor import (BemtMemory, BemtState, DiskArrays, RotorDisk, blade_root_aero, disk_loads_kernel,
+                                load_sectors)
+from fowtsim.aero.unsteady_airfoil import AirfoilState
 from fowtsim.sim.state import (C_AERO_TORQUE, C_AZIMUTH, C_HH, C_HUB_FY, C_HUB_FZ, C_HUB_MY, C_HUB_MZ, C_OMEGA,
                                C_PITCH, C_POWER, C_RA, C_REL, C_ROOT_MXC1, C_TAU1, C_THRUST, C_TORQUE, C_XDOT)
 from fowtsim.wind.field import SampleWork, WindField, WindGrid, sample_field, sample_work
@@ -73,6 +74,7 @@ class RotorArrays(NamedTuple):
     disk: DiskArrays
     memory: BemtMemory
     inflow: InflowState
+    airfoil: AirfoilState
     geometry: RotorGeometry
     kinematics: RotorKinematics
     work: RotorWork
@@ -97,8 +99,8 @@ def rotor_arrays(disk: RotorDisk, wind: WindField, shaft_body: np.ndarray, apex_
                                  np.empty((3, 3)))
     work = RotorWork(np.empty((n_pts, 3)), sample_work(n_pts), np.empty((1, 3)), sample_work(1),
                      np.empty((disk.n_radial, disk.n_azimuth, 3)), np.zeros(6), np.zeros(3), np.full(6, np.nan))
-    return RotorArrays(wind.grid(), disk.arrays(), BemtState.empty(disk).memory(), disk.inflow_state(), geometry,
-                       kinematics, work)
+    return RotorArrays(wind.grid(), disk.arrays(), BemtState.empty(disk).memory(), disk.inflow_state(),
+                       disk.airfoil_state(), geometry, kinematics, work)
 
 
 def check_wind_signal(signal: str) -> None:
@@ -133,7 +135,8 @@ def rotor_aero_step(t, omega, pitch, warm, rotor):
             for k in range(3):
                 wind_shaft[i, j, k] = rot[0, k] * wx + rot[1, k] * wy + rot[2, k] * wz
             p += 1
-    disk_loads_kernel(t, wind_shaft, omega, pitch, rotor.disk, rotor.memory, rotor.inflow, warm, work.hub)
+    disk_loads_kernel(t, wind_shaft, omega, pitch, rotor.disk, rotor.memory, rotor.inflow, rotor.airfoil, warm,
+                      work.hub)
     # the rotor azimuth (trapezoidal in the rotor speed; restarted at 0 with a cold solve)
     az = work.azimuth
     if not warm:
@@ -144,8 +147,7 @@ def rotor_aero_step(t, omega, pitch, warm, rotor):
         az[0] = (az[0] + 0.5 * (t - az[1]) * (omega + az[2])) % (2.0 * math.pi)
         az[1] = t
         az[2] = omega
-    sectors = rotor.memory.sectors if rotor.inflow.mode == MODE_QUASI_STEADY else rotor.inflow.sectors
-    blade_root_aero(az[0], rotor.disk, sectors, work.root)
+    blade_root_aero(az[0], rotor.disk, load_sectors(rotor.memory, rotor.inflow, rotor.airfoil), work.root)
     return work.hub_wind[0, 0], ra
 
 

@@ -964,8 +964,9 @@ class StabilityStudy(Study):
 class OpenFastStudy(Study):
     name, title, paper = "openfast", "fowtsim against OpenFAST v5 on the same deck", "docs/validation.md"
     description = ("The IEA-15 UMaineSemi deck with ROSCO, steady 12 m/s, regular waves H 5 m T 10 s, 600 s: fowtsim "
-                   "quasi-steady (OpenFAST case A2) and with dynamic inflow (case A), the last 300 s. Needs the "
-                   "OpenFAST outputs (--openfast-dir).")
+                   "quasi-steady (OpenFAST case A2), with unsteady airfoil aerodynamics (case A1), with dynamic "
+                   "inflow alone and with both (case A), the last 300 s. Needs the OpenFAST outputs "
+                   "(--openfast-dir).")
 
     def groups(self, ctx: Context) -> dict[str, list[SweepCase]]:
         if ctx.openfast_dir is None:
@@ -981,7 +982,7 @@ class OpenFastStudy(Study):
             report.claims.append(Claim("fowtsim's standard deviations within 15 % of OpenFAST's on the key channels",
                                        "docs/validation.md (issue 12's target)", verdict(None), "no OpenFAST outputs"))
             return
-        from fowtsim.cases.openfast_comparison import compare_run
+        from fowtsim.cases.openfast_comparison import OPENFAST_RUNS, compare_run
 
         rows, worst = [], {}
         for r in read_results(ctx, "openfast", self.groups(ctx)["openfast"]):
@@ -990,19 +991,24 @@ class OpenFastStudy(Study):
                 report.notes.append(f"{r.name}: {r.status} {r.message}")
                 continue
             label, table = compare_run(ds, r.name, ctx.openfast_dir)
+            _, inflow, unsteady_aero, models_the_case = OPENFAST_RUNS[r.name]
+            rotor = f"{inflow}, unsteady aero {unsteady_aero}"
             for ch, (mean, ref_mean, std, ref_std, amp, ref_amp) in table.items():
-                rows.append([label, ch, mean, ref_mean, std, ref_std, percent(std / ref_std - 1.0), amp, ref_amp])
-                if ch in ("PtfmPitch", "RotSpeed", "BldPitch1", "RtFldFxh"):
+                rows.append([label, rotor, ch, mean, ref_mean, std, ref_std, percent(std / ref_std - 1.0), amp,
+                             ref_amp])
+                if models_the_case and ch in ("PtfmPitch", "RotSpeed", "BldPitch1", "RtFldFxh"):
                     worst[(label, ch)] = std / ref_std - 1.0
         report.tables.append(Table("Last 300 s against OpenFAST (amplitudes at the wave frequency 0.1 Hz)",
-                                   ["OpenFAST case", "channel", "mean", "OpenFAST mean", "std", "OpenFAST std", "std diff",
-                                    "amplitude", "OpenFAST amplitude"], rows))
+                                   ["OpenFAST case", "fowtsim rotor", "channel", "mean", "OpenFAST mean", "std",
+                                    "OpenFAST std", "std diff", "amplitude", "OpenFAST amplitude"], rows))
         bad = {k: v for k, v in worst.items() if not abs(v) <= 0.15}
         report.claims.append(Claim(
             "fowtsim's standard deviations within 15 % of OpenFAST's on platform pitch, rotor speed, blade pitch and "
             "thrust", "docs/validation.md (issue 12's target)", verdict(not bad if worst else None),
             "; ".join(f"{c} {ch} {percent(x)}" for (c, ch), x in worst.items()),
-            "Case A has unsteady aerodynamics and a flexible tower that fowtsim does not model (docs/validation.md)."))
+            "Each OpenFAST case against the fowtsim rotor that models it (case A: dynamic inflow and unsteady airfoil "
+            "aerodynamics); cases A1 and A also run the tower's potential flow, shadow and drag, which fowtsim does "
+            "not model (docs/validation.md)."))
 
 
 STUDIES: dict[str, Study] = {s.name: s for s in (
