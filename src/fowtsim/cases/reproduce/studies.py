@@ -1001,6 +1001,10 @@ class OpenFastStudy(Study):
         report.tables.append(Table("Last 300 s against OpenFAST (amplitudes at the wave frequency 0.1 Hz)",
                                    ["OpenFAST case", "fowtsim rotor", "channel", "mean", "OpenFAST mean", "std",
                                     "OpenFAST std", "std diff", "amplitude", "OpenFAST amplitude"], rows))
+        report.notes.append(f"What dynamic inflow and the unsteady airfoil change in the paper's Tables 5 and 6 (the "
+                            f"ordering of the strategies): {NOTES}, 'With dynamic inflow' and 'With unsteady airfoil "
+                            "aerodynamics as well' (examples/sweeps/table5_unsteady_aero.yaml, table6_dynamic_inflow.yaml, "
+                            "table6_unsteady_aero.yaml).")
         bad = {k: v for k, v in worst.items() if not abs(v) <= 0.15}
         report.claims.append(Claim(
             "fowtsim's standard deviations within 15 % of OpenFAST's on platform pitch, rotor speed, blade pitch and "
