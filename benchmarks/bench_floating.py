@@ -80,20 +80,17 @@ def main() -> dict:
     if THREADS > 1:
         loop_one, _ = simulate(model, disk.with_threads(1))
         result.update(threads=THREADS, loop_s_one_thread=loop_one, thread_speedup=loop_one / loop_s)
-    if "--dynamic-inflow" in sys.argv:
-        dynamic = disk.with_inflow(DynamicInflow("dynamic"))
-        simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt), dynamic)
-        loop_di, ds_di = simulate(model, dynamic)
-        result.update(real_time_factor_dynamic_inflow=duration / loop_di, loop_s_dynamic_inflow=loop_di,
-                      dynamic_inflow_cost=loop_di / loop_s - 1.0,
-                      pitch_std_deg_dynamic_inflow=float(ds_di.PtfmPitch.sel(time=slice(300, None)).std()))
-    if "--unsteady-aero" in sys.argv:
-        unsteady = disk.with_airfoil(UnsteadyAirfoil("hgm"))
-        simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt), unsteady)
-        loop_ua, ds_ua = simulate(model, unsteady)
-        result.update(real_time_factor_unsteady_aero=duration / loop_ua, loop_s_unsteady_aero=loop_ua,
-                      unsteady_aero_cost=loop_ua / loop_s - 1.0,
-                      pitch_std_deg_unsteady_aero=float(ds_ua.PtfmPitch.sel(time=slice(300, None)).std()))
+    # the rotor's unsteady models, each on the same hour when asked for: the loop's cost over the quasi-steady one
+    variants = {"dynamic_inflow": ("--dynamic-inflow", disk.with_inflow(DynamicInflow("dynamic"))),
+                "unsteady_aero": ("--unsteady-aero", disk.with_airfoil(UnsteadyAirfoil("hgm")))}
+    for key, (flag, variant) in variants.items():
+        if flag not in sys.argv:
+            continue
+        simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt), variant)
+        loop_v, ds_v = simulate(model, variant)
+        result.update({f"real_time_factor_{key}": duration / loop_v, f"loop_s_{key}": loop_v,
+                       f"{key}_cost": loop_v / loop_s - 1.0,
+                       f"pitch_std_deg_{key}": float(ds_v.PtfmPitch.sel(time=slice(300, None)).std())})
     result.update(end_to_end())
     print(f"1 h coupled, dt {dt:.4f} s ({steps} steps), {disk.n_radial} x {disk.n_azimuth} disk, "
           f"{result['wave_components']} wave components, {result['drag_strips']} strips: loop {loop_s:.1f} s "
