@@ -294,8 +294,8 @@ def end_airfoil_step(state):
 
 
 @njit(inline="always")
-def _upstream(x, old, i, j0, j1, w, k):
-    return (1.0 - w) * x[old, i, j0, k] + w * x[old, i, j1, k]
+def _upstream(x, j0, j1, w, k):
+    return (1.0 - w) * x[j0, k] + w * x[j1, k]
 
 
 @njit
@@ -313,7 +313,7 @@ def airfoil_station(i, src, state, old, new, h, omega, pitch_rate, polars):
             for k in (bemt.OUT_PHI, bemt.OUT_ALPHA, bemt.OUT_W, bemt.OUT_CN, bemt.OUT_CT):
                 out[j, k] = src[j, k]
         return
-    x = state.x
+    x_old, x_new = state.x[old, i], state.x[new, i]  # (N_theta, N_UA) each: the station's states by slot
     row, a0_grid, inv_da = polars.row, polars.alpha0, polars.inv_dalpha
     slope, a_zero = state.lift_slope[i], state.alpha_zero[i]
     speed = 0.0
@@ -345,29 +345,28 @@ def airfoil_station(i, src, state, old, new, h, omega, pitch_rate, polars):
         else:
             j0 = (j - int(k_shift)) % n_t
             j1 = (j0 - 1) % n_t
-            u0 = _upstream(x, old, i, j0, j1, w, IN_ALPHA34)
-            x1 = e1 * _upstream(x, old, i, j0, j1, w, X1) + (q1 - e1) * a1 * u0 + (1.0 - q1) * a1 * alpha34
-            x2 = e2 * _upstream(x, old, i, j0, j1, w, X2) + (q2 - e2) * a2 * u0 + (1.0 - q2) * a2 * alpha34
+            u0 = _upstream(x_old, j0, j1, w, IN_ALPHA34)
+            x1 = e1 * _upstream(x_old, j0, j1, w, X1) + (q1 - e1) * a1 * u0 + (1.0 - q1) * a1 * alpha34
+            x2 = e2 * _upstream(x_old, j0, j1, w, X2) + (q2 - e2) * a2 * u0 + (1.0 - q2) * a2 * alpha34
         alpha_e = (1.0 - a1 - a2) * alpha34 + x1 + x2
         clp = slope * (alpha_e - a_zero) + math.pi * tu * rate
         if start:
             x3 = clp
         else:
-            x3 = (ep * _upstream(x, old, i, j0, j1, w, X3) + (qp - ep) * _upstream(x, old, i, j0, j1, w, IN_CLP)
+            x3 = (ep * _upstream(x_old, j0, j1, w, X3) + (qp - ep) * _upstream(x_old, j0, j1, w, IN_CLP)
                   + (1.0 - qp) * clp)
         fst_f = uniform_lookup(state.f_st, row, a0_grid, inv_da, x3 / slope + a_zero)
         if start:
             x4 = fst_f
         else:
-            x4 = (ef * _upstream(x, old, i, j0, j1, w, X4) + (qf - ef) * _upstream(x, old, i, j0, j1, w, IN_FSTF)
+            x4 = (ef * _upstream(x_old, j0, j1, w, X4) + (qf - ef) * _upstream(x_old, j0, j1, w, IN_FSTF)
                   + (1.0 - qf) * fst_f)
             x4 = min(max(x4, 0.0), 1.0)
-        s = x[new, i, j]
-        s[X1], s[X2], s[X3], s[X4] = x1, x2, x3, x4
-        s[IN_ALPHA34], s[IN_CLP], s[IN_FSTF] = alpha34, clp, fst_f
+        x_new[j, X1], x_new[j, X2], x_new[j, X3], x_new[j, X4] = x1, x2, x3, x4
+        x_new[j, IN_ALPHA34], x_new[j, IN_CLP], x_new[j, IN_FSTF] = alpha34, clp, fst_f
         if start:
             for k in range(N_UA):
-                x[old, i, j, k] = s[k]
+                x_old[j, k] = x_new[j, k]
         # the coefficients at the effective angle
         cl_st, cd_st = uniform_lookup_pair(polars.cl, polars.cd, row, a0_grid, inv_da, alpha_e)
         fst_e = uniform_lookup(state.f_st, row, a0_grid, inv_da, alpha_e)
