@@ -169,7 +169,7 @@ def test_pitch_step_loads_dip_then_lag_then_settle(iea15):
     assert drop > 0
     assert unsteady[k] < static[-1] - 0.2 * drop
     assert unsteady[k + 1] > static[-1] + 0.05 * drop
-    # within a second (the outer sections' T_u / b1 is 0.2 s) to 1 % of the change, then
+    # within a second (T_u / b1 is below 0.35 s on the outer half) to 1 % of the change, then
     # the inner, separated sections' slower lags settle
     assert np.all(np.abs(unsteady[k + 40:] - static[-1]) < 0.01 * drop)
     assert unsteady[-1] == pytest.approx(static[-1], rel=1e-6)

@@ -52,7 +52,7 @@ step ago. So each sector's step starts from the state (and input) of the section
 was there, taken linearly in azimuth between the two sectors around psi - Omega h: the
 transport dx/dt + Omega dx/dpsi = (source) on the N_theta sectors, upwind and
 semi-Lagrangian. (Interpolation damps a once-per-revolution variation of the state by
-about 6 % over one second on 36 sectors; the states themselves forget in 0.1-3 s.)
+about 6 % over one second on 36 sectors; the states themselves forget in 0.04-1.4 s.)
 
 Integration over a step h: each filter is exact for an input linear in time between its
 values at the step's two ends, with T_u frozen at its value at the step's start (the
