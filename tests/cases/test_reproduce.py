@@ -15,6 +15,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
+import xarray as xr
 import yaml
 from click.testing import CliRunner
 
@@ -102,6 +103,20 @@ def test_a_case_whose_settings_changed_runs_again(quick_report, tmp_path):
     ctx = Context(tmp_path, quick=True)
     case = Table5Study().groups(ctx)["table5"][0]
     assert not discard_if_changed(folder, case)  # the same settings: kept
+    # a run stored before a key was added (here rotor.unsteady_aero): with the key's default
+    # it is the same case, kept; stored with another value of it, it is not
+    nc = folder / f"{case.name}.nc"
+    for unsteady_aero, kept in ((None, True), ("hgm", False)):
+        with xr.open_dataset(nc) as ds:
+            ds = ds.load()
+        stored = json.loads(ds.attrs["case_json"])
+        stored["rotor"].pop("unsteady_aero", None)
+        if unsteady_aero is not None:
+            stored["rotor"]["unsteady_aero"] = unsteady_aero
+        ds.attrs["case_json"] = json.dumps(stored)
+        ds.to_netcdf(nc)
+        assert discard_if_changed(folder, case) is not kept
+    shutil.copytree(source / "cases" / "quick" / "table5", folder, dirs_exist_ok=True)
     case.case = case.case.model_copy(update={"duration": 450.0})
     assert discard_if_changed(folder, case)
     assert not list(folder.glob(f"{case.name}.*")) and not (folder / f"{case.name}_statistics.csv").exists()

@@ -235,14 +235,28 @@ def _first_difference(a: Any, b: Any, path: str = "") -> tuple[str, Any, Any] | 
     return None if a == b else (path, a, b)
 
 
+def _stored_difference(out: Path, c: SweepCase) -> tuple[str, Any, Any] | None:
+    """The first setting in which the case stored under ``c.name`` differs from ``c``
+    (None: the same case, or nothing stored). The stored case is read through today's
+    schema first, so a key added since with its default (which reproduces what the old
+    run did without it) is no difference; a stored case today's schema refuses is
+    compared as it was written."""
+    stored = _stored_case(out, c.name)
+    if stored is None:
+        return None
+    have = json.loads(stored)
+    try:
+        have = json.loads(parse_case(have).model_dump_json())
+    except (InputFileError, ValidationError, ValueError, TypeError):
+        pass  # a key removed or renamed since: compared as written, so it differs
+    return _first_difference(json.loads(c.case.model_dump_json()), have)
+
+
 def check_same_case(out: Path, c: SweepCase) -> None:
     """Refuse to resume over results of a different case stored under the same name (a
     sweep file edited since, or another sweep in the same folder): they would be taken
     for this case's."""
-    stored = _stored_case(out, c.name)
-    if stored is None:
-        return
-    found = _first_difference(json.loads(c.case.model_dump_json()), json.loads(stored))
+    found = _stored_difference(out, c)
     if found:
         key, want, have = found
         raise InputFileError(out, f"holds results of a different case under the name {c.name}: {key} is "
@@ -257,8 +271,7 @@ def discard_if_changed(out: Path, c: SweepCase) -> bool:
     """Delete the results stored under ``c.name`` if they are of a different case (for a
     folder whose runs one program owns and defines, as ``fowtsim reproduce`` does: a case
     it now defines otherwise runs again instead of being refused). True if deleted."""
-    stored = _stored_case(out, c.name)
-    if stored is None or _first_difference(json.loads(c.case.model_dump_json()), json.loads(stored)) is None:
+    if _stored_difference(out, c) is None:
         return False
     for suffix in RESULT_SUFFIXES:
         (out / f"{c.name}{suffix}").unlink(missing_ok=True)
