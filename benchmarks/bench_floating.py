@@ -8,7 +8,9 @@ wind field, waves and hydrodynamics packing) and ``peak_memory_gb``; with
 ``--dynamic-inflow`` the same hour also runs with the rotor's dynamic inflow (issue 12)
 and the line adds ``real_time_factor_dynamic_inflow`` and ``dynamic_inflow_cost`` (the
 loop's time with it over the time without, minus 1); with ``--unsteady-aero`` likewise
-with the unsteady airfoil model (``real_time_factor_unsteady_aero``, ``unsteady_aero_cost``).
+with the unsteady airfoil model (``real_time_factor_unsteady_aero``, ``unsteady_aero_cost``);
+``--pairs N`` times each such cost on N pairs of loops (the quasi-steady one, then the
+model's, one after the other) and gives their median and ``*_cost_pairs``.
 ``end_to_end_s``: the same hour as a
 user runs it, ``fowtsim.simulate`` of ``examples/floating/dlc16_12mps_modified.yaml``
 from the case file to the written NetCDF and statistics, the turbulence generated (the
@@ -28,7 +30,10 @@ import sys
 import time
 
 THREADS = int(sys.argv[sys.argv.index("--threads") + 1]) if "--threads" in sys.argv else 1
+PAIRS = int(sys.argv[sys.argv.index("--pairs") + 1]) if "--pairs" in sys.argv else 1
 os.environ.setdefault("NUMBA_NUM_THREADS", str(THREADS))
+
+import numpy as np  # noqa: E402
 
 from fowtsim._numerics import set_threads  # noqa: E402
 from fowtsim.aero.dynamic_inflow import DynamicInflow  # noqa: E402
@@ -80,16 +85,22 @@ def main() -> dict:
     if THREADS > 1:
         loop_one, _ = simulate(model, disk.with_threads(1))
         result.update(threads=THREADS, loop_s_one_thread=loop_one, thread_speedup=loop_one / loop_s)
-    # the rotor's unsteady models, each on the same hour when asked for: the loop's cost over the quasi-steady one
-    variants = {"dynamic_inflow": ("--dynamic-inflow", disk.with_inflow(DynamicInflow("dynamic"))),
-                "unsteady_aero": ("--unsteady-aero", disk.with_airfoil(UnsteadyAirfoil("hgm")))}
+    # the rotor's unsteady models, each on the same hour when asked for: the loop's cost over the
+    # quasi-steady one, the median over PAIRS pairs of loops run one after the other (the host's
+    # speed drifts by more than the cost between runs minutes apart)
+    variants = {"dynamic_inflow": ("--dynamic-inflow", threaded.with_inflow(DynamicInflow("dynamic"))),
+                "unsteady_aero": ("--unsteady-aero", threaded.with_airfoil(UnsteadyAirfoil("hgm")))}
     for key, (flag, variant) in variants.items():
         if flag not in sys.argv:
             continue
         simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt), variant)
-        loop_v, ds_v = simulate(model, variant)
+        costs = []
+        for pair in range(PAIRS):
+            base_s = loop_s if pair == 0 else simulate(model, threaded)[0]
+            loop_v, ds_v = simulate(model, variant)
+            costs.append(loop_v / base_s - 1.0)
         result.update({f"real_time_factor_{key}": duration / loop_v, f"loop_s_{key}": loop_v,
-                       f"{key}_cost": loop_v / loop_s - 1.0,
+                       f"{key}_cost": float(np.median(costs)), f"{key}_cost_pairs": costs,
                        f"pitch_std_deg_{key}": float(ds_v.PtfmPitch.sel(time=slice(300, None)).std())})
     result.update(end_to_end())
     print(f"1 h coupled, dt {dt:.4f} s ({steps} steps), {disk.n_radial} x {disk.n_azimuth} disk, "
