@@ -123,7 +123,8 @@ class InflowState(NamedTuple):
     x: np.ndarray           # (2, N_r, N_theta, 2) reduced first-filter state by slot, axial and tangential [m/s]
     w: np.ndarray           # (2, N_r, N_theta, 2) filtered induced velocities by slot [m/s]
     w_qs: np.ndarray        # (2, N_r, N_theta, 2) quasi-steady induced velocities by slot [m/s]
-    sectors: np.ndarray     # (N_r, N_theta, N_OUT) phi, alpha, W, Cn, Ct at the filtered induction (the rest unset)
+    # (N_r, N_theta, N_OUT) phi, alpha, W, Cn, Ct, sin and cos of phi at the filtered induction (the rest unset)
+    sectors: np.ndarray
     clock: np.ndarray       # (6,) ready, committed slot, t committed, t now, tau1 committed, tau1 now
 
 
