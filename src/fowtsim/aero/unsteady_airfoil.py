@@ -76,7 +76,10 @@ import numpy as np
 from fowtsim._numerics import njit
 from fowtsim._numerics.tables import uniform_lookup, uniform_lookup_pair
 from fowtsim.aero import bemt
-from fowtsim.aero.dynamic_inflow import advance_clock
+# the dynamic inflow's two-slot clock; its carried value (tau1 there) is the collective pitch here
+from fowtsim.aero.dynamic_inflow import _K_READY, advance_clock
+from fowtsim.aero.dynamic_inflow import _K_TAU_COMMITTED as _K_PITCH_COMMITTED
+from fowtsim.aero.dynamic_inflow import _K_TAU_NOW as _K_PITCH_NOW
 from fowtsim.errors import ModelError
 from fowtsim.model.choices import UNSTEADY_AERO_MODELS
 
@@ -90,8 +93,6 @@ TU_MIN, TU_MAX = 0.001, 50.0
 # state entries per sector and slot
 X1, X2, X3, X4, IN_ALPHA34, IN_CLP, IN_FSTF = range(7)
 N_UA = 7
-# clock entries: the dynamic inflow's layout, the carried value is the collective pitch
-_K_READY, _K_PITCH_COMMITTED, _K_PITCH_NOW = 0, 4, 5
 
 
 @dataclass(frozen=True)
