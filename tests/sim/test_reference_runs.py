@@ -1,10 +1,22 @@
 """Refactor guard: a few example cases, cut to 150 s, give the channels recorded before the
 coupling core was restructured (issue 11), to 1e-9 of each channel's range. Kind:
-regression (a physics change that moves these must regenerate the file on purpose:
-``python tests/sim/test_reference_runs.py`` writes it, and the commit says why)."""
+regression (a physics change that moves these must regenerate the files on purpose:
+``python tests/sim/test_reference_runs.py --write TAG`` writes ``reference_runs_TAG.npz``,
+and the commit says why).
+
+One recording per host kind: the iterative BEMT converges to a tolerance, so a last-bit
+difference in the host's numerics decides some iteration counts and grows to ~1e-7 of
+range in 150 s of the coupled loop; measured 2026-12-18 on an AMD EPYC host without
+AVX-512 against the recording of 2026-12-16, the code and the package versions unchanged
+(bb451ff; the platform-only case still matched). Where the last bit comes from was not
+located (a candidate: numpy picks its exp, arccos, ... kernels by the CPU's SIMD level).
+So a run must match one recording wholly, every channel to 1e-9; each file records the
+host it was made on (``_host``)."""
 
 from __future__ import annotations
 
+import json
+import platform
 import sys
 from pathlib import Path
 
@@ -13,10 +25,13 @@ import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parents[2]
-DATA = ROOT / "tests" / "data" / "reference_runs.npz"
+DATA_DIR = ROOT / "tests" / "data"
+RECORDINGS = sorted(DATA_DIR.glob("reference_runs*.npz"))
 CASES = ("examples/fixed_table2/fixed_12mps_RA.yaml", "examples/floating/table5_regular_12mps_modified.yaml",
          "examples/floating/fig13_still_12mps_baseline.yaml", "examples/platform_regular_waves.yaml")
 EVERY = 20  # keep every 20th sample
+TOLERANCE = 1e-9  # of each channel's range
+HOST_KEY = "_host"
 
 
 def _run(case_file: str):
@@ -34,25 +49,79 @@ def _key(case_file: str, channel: str) -> str:
     return f"{Path(case_file).stem}/{channel}"
 
 
-@pytest.mark.parametrize("case_file", CASES)
-def test_channels_match_the_recorded_reference(case_file):
-    ref = np.load(DATA)
-    ds = _run(case_file)
+def host() -> dict:
+    """What decides the last bits of the setup's numerics: the CPU and numpy's SIMD level."""
+    model = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
+                  if line.startswith("model name")), platform.processor()) if Path("/proc/cpuinfo").exists() \
+        else platform.processor()
+    from numpy._core._multiarray_umath import __cpu_features__ as features
+
+    return {"cpu": model, "machine": platform.machine(), "numpy": np.__version__,
+            "numpy_simd_found": [k for k in ("AVX512F", "AVX512_SKX", "AVX2", "FMA3") if features.get(k)]}
+
+
+def mismatch(ref, case_file: str, ds) -> str | None:
+    """The first channel of ``case_file`` that ``ds`` does not reproduce from recording
+    ``ref``, with its deviation, or None when every channel matches."""
     names = [k.split("/", 1)[1] for k in ref.files if k.startswith(Path(case_file).stem + "/")]
-    assert names and set(names) == set(ds.data_vars), set(names) ^ set(ds.data_vars)
+    if not names or set(names) != set(ds.data_vars):
+        return f"channels differ: {sorted(set(names) ^ set(ds.data_vars))}"
     for name in names:
         want = ref[_key(case_file, name)]
         got = ds[name].values[::EVERY]
         scale = max(float(np.nanmax(np.abs(want))), 1e-30)
-        assert np.array_equal(np.isnan(got), np.isnan(want)), name
-        assert np.nanmax(np.abs(got - want)) <= 1e-9 * scale, name
+        if not np.array_equal(np.isnan(got), np.isnan(want)):
+            return f"{name}: NaN where the recording has none, or the other way"
+        deviation = float(np.nanmax(np.abs(got - want))) / scale
+        if not deviation <= TOLERANCE:
+            return f"{name}: {deviation:.3g} of range"
+    return None
+
+
+def _recorded_host(ref) -> str:
+    return str(ref[HOST_KEY]) if HOST_KEY in ref.files else "not recorded (2026-12-16, before hosts were noted)"
+
+
+def test_there_is_a_recording():
+    assert RECORDINGS, f"no reference_runs*.npz in {DATA_DIR}"
+
+
+@pytest.mark.parametrize("case_file", CASES)
+def test_channels_match_the_recorded_reference(case_file):
+    ds = _run(case_file)
+    report = []
+    for path in RECORDINGS:
+        ref = np.load(path)
+        problem = mismatch(ref, case_file, ds)
+        if problem is None:
+            return
+        report.append(f"{path.name} (host {_recorded_host(ref)}): {problem}")
+    pytest.fail(f"{case_file} matches no recording on this host ({json.dumps(host())}):\n" + "\n".join(report))
+
+
+def test_a_changed_run_is_caught():
+    """The comparison itself: a channel moved by 1e-8 of its range is a mismatch."""
+    import xarray as xr
+
+    ref = np.load(RECORDINGS[0])
+    case = CASES[-1]
+    names = [k.split("/", 1)[1] for k in ref.files if k.startswith(Path(case).stem + "/")]
+    data = {n: ("time", np.repeat(ref[_key(case, n)], EVERY)) for n in names}
+    ds = xr.Dataset(data)
+    assert mismatch(ref, case, ds) is None
+    name = next(n for n in names if np.isfinite(ds[n].values).all())
+    moved = ds[name].values.copy()
+    moved[EVERY * (ref[_key(case, name)].size - 1)] += 1e-8 * max(float(np.nanmax(np.abs(moved))), 1e-30)
+    assert mismatch(ref, case, ds.assign({name: ("time", moved)})).startswith(name)
 
 
 if __name__ == "__main__" and "--write" in sys.argv:
-    arrays = {}
+    tag = sys.argv[sys.argv.index("--write") + 1]
+    arrays = {HOST_KEY: np.array(json.dumps(host()))}
     for case_file in CASES:
         ds = _run(case_file)
         arrays.update({_key(case_file, k): ds[k].values[::EVERY] for k in ds.data_vars})
-    DATA.parent.mkdir(exist_ok=True)
-    np.savez_compressed(DATA, **arrays)
-    print("wrote", DATA)
+    target = DATA_DIR / f"reference_runs_{tag}.npz"
+    DATA_DIR.mkdir(exist_ok=True)
+    np.savez_compressed(target, **arrays)
+    print("wrote", target)
