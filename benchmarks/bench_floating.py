@@ -10,7 +10,10 @@ and the line adds ``real_time_factor_dynamic_inflow`` and ``dynamic_inflow_cost`
 loop's time with it over the time without, minus 1); with ``--unsteady-aero`` likewise
 with the unsteady airfoil model (``real_time_factor_unsteady_aero``, ``unsteady_aero_cost``);
 ``--pairs N`` times each such cost on N pairs of loops (the quasi-steady one, then the
-model's, one after the other) and gives their median and ``*_cost_pairs``.
+model's, one after the other) and gives their median, ``*_cost_pairs``, and
+``*_cost_best``: the fastest of the model's loops over the fastest quasi-steady one, minus 1
+(noise on this shared host only ever adds time, so the fastest run of each is the least
+disturbed; ``timeit``'s reasoning).
 ``end_to_end_s``: the same hour as a
 user runs it, ``fowtsim.simulate`` of ``examples/floating/dlc16_12mps_modified.yaml``
 from the case file to the written NetCDF and statistics, the turbulence generated (the
@@ -94,13 +97,19 @@ def main() -> dict:
         if flag not in sys.argv:
             continue
         simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt), variant)
-        costs = []
+        costs, base_loops, model_loops = [], [], []
         for pair in range(PAIRS):
             base_s = loop_s if pair == 0 else simulate(model, threaded)[0]
             loop_v, ds_v = simulate(model, variant)
             costs.append(loop_v / base_s - 1.0)
+            base_loops.append(base_s)
+            model_loops.append(loop_v)
+        # the host only ever adds time to a deterministic loop: the fastest of each kind is
+        # the least disturbed estimate of its own cost
         result.update({f"real_time_factor_{key}": duration / loop_v, f"loop_s_{key}": loop_v,
                        f"{key}_cost": float(np.median(costs)), f"{key}_cost_pairs": costs,
+                       f"{key}_cost_best": min(model_loops) / min(base_loops) - 1.0,
+                       f"loop_s_{key}_runs": model_loops, "loop_s_quasi_steady_runs": base_loops,
                        f"pitch_std_deg_{key}": float(ds_v.PtfmPitch.sel(time=slice(300, None)).std())})
     result.update(end_to_end())
     print(f"1 h coupled, dt {dt:.4f} s ({steps} steps), {disk.n_radial} x {disk.n_azimuth} disk, "

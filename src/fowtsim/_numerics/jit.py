@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 import numba
+import numba.extending
 
 
 def cache_root() -> Path:
@@ -76,16 +77,34 @@ def set_threads(n: int) -> None:
     numba.set_num_threads(n)
 
 
-def dispatch_on_first(stub: Callable, implementations: dict[type, Callable]) -> Callable:
+def _cycle_counter_typing(typingctx):
+    from llvmlite import ir
+    from numba.core import cgutils
+
+    def codegen(context, builder, signature, args):
+        fn = cgutils.get_or_insert_function(builder.module, ir.FunctionType(ir.IntType(64), []),
+                                            "llvm.readcyclecounter")
+        return builder.call(fn, [])
+
+    return numba.types.int64(), codegen
+
+
+# the processor's cycle counter (x86: rdtsc; 0 where the target has none), compiled code
+# only; an LLVM intrinsic, not a ctypes call, so the kernels that read it stay cacheable
+cycle_counter = numba.extending.intrinsic(_cycle_counter_typing)
+
+
+def dispatch_on_first(stub: Callable, implementations: dict[type, Callable], inline: str = "never") -> Callable:
     """Make ``stub`` callable from compiled code, with the implementation chosen when the
     caller is compiled by the NamedTuple class of its first argument (a model choice made
     before the kernel is compiled, not a mode flag inside it). Each implementation is a
-    plain Python function with ``stub``'s parameters; numba compiles it in place."""
+    plain Python function with ``stub``'s parameters; numba compiles it in place
+    (``inline="always"``: into the caller, for implementations that take many arrays)."""
     from numba.extending import overload
 
     @functools.wraps(stub)  # numba reads the typing function's signature: the stub's
     def select(*args):
         return implementations.get(getattr(args[0], "instance_class", None))
 
-    overload(stub)(select)
+    overload(stub, inline=inline)(select)
     return stub

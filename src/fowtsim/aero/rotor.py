@@ -73,6 +73,7 @@ class DiskArrays(NamedTuple):
     root_arm: np.ndarray  # (N_r,) distance of the station from the blade root along the pitch axis [m]
     flap_arm: np.ndarray  # (N_r,) arm of the normal force about y_c: root_arm cos(d) - precurve sin(d) [m]
     edge_arm_normal: np.ndarray  # (N_r,) arm of the normal force about x_c: y_c offset times sin(d) [m]
+    threads: int          # threads the stations are solved on (1: one by one as the loads are summed)
 
 
 class ParallelDiskArrays(DiskArrays):
@@ -229,7 +230,7 @@ class RotorDisk:
         return cls(self.r, self.ds, self.chord, self.twist, self.sigma_p, self.c_tip, self.c_hub,
                    axis_ratio, sweep_inflow, self.e_n, self.e_t, self.positions,
                    float(rotor.n_blades), float(rotor.air_density),
-                   p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha), *self.root_arms())
+                   p.cl, p.cd, float(p.alpha0), float(p.inv_dalpha), *self.root_arms(), int(self.threads))
 
     def root_arms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Arms of a station's loads about the blade root in the blade's coned frame
@@ -334,8 +335,9 @@ def _add_station_loads(i, disk, sectors, hub):
 
 
 @njit(inline="always")
-def _solve_one_station(i, slab, wind, omega, pitch, disk, memory, warm):
-    """The BEMT of station i's sectors in scratch slab ``slab``; residual evaluations."""
+def solve_one_station(i, slab, wind, omega, pitch, disk, memory, warm):
+    """The BEMT of station i's sectors in scratch slab ``slab``; residual evaluations.
+    Stations are independent: each writes only its own rows of the memory and its slab."""
     phi_state, slope_state, sectors, work = memory
     vx = work[slab, :, bemt.N_WORK]
     vy = work[slab, :, bemt.N_WORK + 1]
@@ -351,7 +353,7 @@ def _solve_stations_parallel(wind, omega, pitch, disk, memory, warm):
     # own scratch slab
     n_eval = 0
     for i in prange(disk.r.shape[0]):
-        n_eval += _solve_one_station(i, i, wind, omega, pitch, disk, memory, warm)
+        n_eval += solve_one_station(i, i, wind, omega, pitch, disk, memory, warm)
     return n_eval
 
 
@@ -397,12 +399,21 @@ def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
 
     Returns the total number of residual evaluations.
     """
+    return disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm, hub,
+                             solve_stations_first(disk, wind, omega, pitch, memory, warm))
+
+
+@njit(inline="always")
+def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm, hub, solved):
+    """:func:`disk_loads_kernel` once the stations may have been solved: ``solved`` >= 0
+    is the residual evaluations of a solve of every station (each in its own slab of
+    the scratch) done before, -1 solves them here one by one as the loads are summed."""
     sectors, work = memory.sectors, memory.work
     n_r = disk.r.shape[0]
     n_t = disk.e_t.shape[0]
     for k in range(6):
         hub[k] = 0.0
-    n_eval = solve_stations_first(disk, wind, omega, pitch, memory, warm)
+    n_eval = solved
     parallel = n_eval >= 0
     if not parallel:
         n_eval = 0
@@ -425,7 +436,7 @@ def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
         # cache); the parallel solve left one per station
         slab = i if parallel else 0
         if not parallel:
-            n_eval += _solve_one_station(i, slab, wind, omega, pitch, disk, memory, warm)
+            n_eval += solve_one_station(i, slab, wind, omega, pitch, disk, memory, warm)
         polars = StationPolars(disk.cl, disk.cd, i, disk.alpha0, disk.inv_dalpha)
         station = sectors
         if dynamic:

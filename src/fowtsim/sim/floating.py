@@ -33,9 +33,9 @@ from typing import NamedTuple
 import numpy as np
 import xarray as xr
 
-from fowtsim._numerics import njit
+from fowtsim._numerics import cycle_counter, dispatch_on_first, njit, prange
 from fowtsim.aero.dynamic_inflow import inflow_tau1
-from fowtsim.aero.rotor import RotorDisk
+from fowtsim.aero.rotor import DiskArrays, ParallelDiskArrays, RotorDisk, disk_loads_solved, solve_one_station
 from fowtsim.aero.steady import shaft_to_inertial
 from fowtsim.control import controller as ck
 from fowtsim.control.interface import Measurements, as_controller
@@ -46,11 +46,11 @@ from fowtsim.model.turbine import Turbine
 from fowtsim.sim.drivers import platform_dataset, static_equilibrium
 from fowtsim.sim.integrators import AB, abm_predict, push_history
 from fowtsim.sim.platform import (PlatformModel, PlatformState, SimulationUnstable, StepWork, _derivative,
-                                  correct_step, describe_state, platform_initial_loads, platform_state,
-                                  platform_status, step_loads, step_work, wave_ramp_factor)
+                                  correct_step, describe_state, hydro_held_loads, platform_initial_loads,
+                                  platform_state, platform_status, step_work, wave_ramp_factor)
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.rotor import (Drivetrain, body_sector_points, check_wind_signal, record_rotor, rotor_aero_step,
-                               rotor_arrays, rotor_platform_loads, rotor_pose)
+                               rotor_after_loads, rotor_arrays, rotor_inflow, rotor_platform_loads, rotor_pose)
 from fowtsim.sim.state import C_WIND_OP, FLOATING_ROTOR_CHANNELS as ROTOR_CHANNELS, LOOP_STATUS
 from fowtsim.sim.state import N_ROTOR_RECORD, N_TURBINE_STATE as N_STATE, OMEGA, PLATFORM_CHANNELS, ROTOR_LOAD_CHANNELS
 from fowtsim.sim.state import PLATFORM_ACCELERATION_CHANNELS, channel_variables, rotor_channels
@@ -89,6 +89,95 @@ def floating_rotor(t, y, pitch, torque, scale, warm, rotor, gear, rotor_force):
     return hh, ra, kin.hub_vel[0]
 
 
+@njit(parallel=True)
+def stations_beside_held_loads(wind, omega, pitch, disk, memory, t, step, y_pred, rad, exc, vel_hist, head, held,
+                               balance):
+    """The rotor's stations (warm) and the hydrodynamic held loads (:func:`hydro_held_loads`,
+    into ``held``) on the disk's threads at once, one share each; returns the residual
+    evaluations. Each station writes only its own rows and scratch slab and the held loads
+    only ``held``: the same numbers whichever thread computes them. The first share is the
+    held loads and ``balance[0]`` stations, the others split the rest; each share's time
+    (``balance[1:]``, processor cycles) moves a station between the first share and the others
+    when they differ by more than half a station's (:func:`rebalance`), so the share-out
+    follows the case and the host (measured: the held loads cost about as much as 16
+    stations in the loop, several times what they cost alone). The times run from the
+    region's start, so a thread that wakes late takes fewer stations."""
+    n_r = disk.r.shape[0]
+    packets = disk.threads
+    first = balance[0]
+    n_eval = 0
+    start = cycle_counter()  # one clock for all: a thread that wakes late counts its delay
+    for packet in prange(packets):
+        if packet == 0:
+            hydro_held_loads(t, step, y_pred, rad, exc, vel_hist, head, held)
+            lo, hi = 0, first
+        else:
+            rest = n_r - first
+            lo = first + rest * (packet - 1) // (packets - 1)
+            hi = first + rest * packet // (packets - 1)
+        for i in range(lo, hi):
+            n_eval += solve_one_station(i, i, wind, omega, pitch, disk, memory, True)
+        balance[1 + packet] = cycle_counter() - start
+    rebalance(balance, n_r, packets)
+    return n_eval
+
+
+@njit
+def rebalance(balance, n_stations, packets):
+    """One station to or from the first share of :func:`stations_beside_held_loads` when
+    its time differs from the mean of the others by more than half a station's."""
+    if packets < 2:
+        return
+    first = balance[0]
+    others = 0.0
+    for p in range(1, packets):
+        others += balance[1 + p]
+    mean = others / (packets - 1)
+    station = mean / max((n_stations - first) / (packets - 1), 1.0)
+    if balance[1] > mean + 0.5 * station and first > 0:
+        balance[0] = first - 1
+    elif balance[1] < mean - 0.5 * station and first < n_stations:
+        balance[0] = first + 1
+
+
+def rotor_and_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
+                         held):
+    """Steps 2-3 of a turbine step at the prediction ``y_pred``: the rotor (warm; its loads
+    on the platform into ``rotor_force``, as :func:`floating_rotor`) and the hydrodynamic
+    held loads (into ``held``); returns (HHwind, RAwind, hub fore-aft velocity). ``disk``
+    is ``rotor.disk``: a threaded disk (:class:`ParallelDiskArrays`) computes the held
+    loads beside its stations, the same numbers as one after the other. Compiled code only."""
+    raise NotImplementedError("compiled code only")
+
+
+def _rotor_then_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
+                           held):
+    hh, ra, xdot = floating_rotor(t, y_pred, pitch, torque, scale, True, rotor, gear, rotor_force)
+    hydro_held_loads(t, step, y_pred, platform.radiation, platform.excitation, state.vel_hist, state.counters[1],
+                     held)
+    return hh, ra, xdot
+
+
+def _rotor_beside_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
+                             held):
+    kin, work = rotor.kinematics, rotor.work
+    omega = y_pred[OMEGA]
+    rotor_pose(y_pred[:6], y_pred[6:12], rotor.geometry, kin)
+    hh, ra = rotor_inflow(t, rotor)
+    solved = stations_beside_held_loads(work.wind_shaft, omega, pitch, disk, rotor.memory, t, step, y_pred,
+                                        platform.radiation, platform.excitation, state.vel_hist, state.counters[1],
+                                        held, work.balance)
+    disk_loads_solved(t, work.wind_shaft, omega, pitch, disk, rotor.memory, rotor.inflow, rotor.airfoil, True,
+                      work.hub, solved)
+    rotor_after_loads(t, omega, True, rotor)
+    rotor_platform_loads(work.hub, gear * torque, kin.rot, kin.hub_xyz, y_pred[:6], scale, rotor_force)
+    return hh, ra, kin.hub_vel[0]
+
+
+dispatch_on_first(rotor_and_held_loads, {DiskArrays: _rotor_then_held_loads,
+                                         ParallelDiskArrays: _rotor_beside_held_loads}, inline="always")
+
+
 @njit
 def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, work, rec):
     """Advance the floating turbine from step n to n + 1 with the commands (pitch, torque)
@@ -103,12 +192,14 @@ def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, 
     hub = rotor.work.hub
     t_next = (n + 1) * dt
     abm_predict(y, f_hist, counters[0], dt, AB, work.y_pred)
-    hh, ra, xdot = floating_rotor(t_next, work.y_pred, pitch, torque, forcing.thrust_ramp[n + 1], True, rotor, gear,
-                                  rotor_force)
+    hh, ra, xdot = rotor_and_held_loads(rotor.disk, t_next, n + 1, work.y_pred, pitch, torque,
+                                        forcing.thrust_ramp[n + 1], rotor, gear, rotor_force, platform, state,
+                                        work.held)
     external = forcing.external[n + 1]
     for i in range(6):
         rotor_force[i] += external[i]
-    step_loads(t_next, n + 1, work.y_pred, platform, state.vel_hist, counters[1], rotor_force, work.held)
+    for i in range(6):
+        work.held[i] += rotor_force[i]
     work.rates[0] = (hub[3] - gear * torque) / inertia  # Eq. (9), the commands held over the step
     ok = correct_step(n, dt, state, platform, work)
     _record(n + 1, y, pitch, torque, efficiency, gear, rotor, hh, ra, xdot, rec)
@@ -335,6 +426,9 @@ class FloatingTurbine:
         model = self.platform
         run, meta = self.prepare(rotor_speed, pitch, torque, q0, v0, external_force, meta)
         rec = run.records
+        # a threaded disk's share-out of its last step (first thread's stations, each thread's
+        # cycles; see stations_beside_held_loads), read by diagnostics and tests; None on one thread
+        self.last_share_out = run.rotor.work.balance if self.disk.threads > 1 else None
         try:
             if model.mooring_model != "moordyn" and compiled_controller(self.controller):
                 self._initial(run, pitch, torque)

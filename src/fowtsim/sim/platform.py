@@ -267,12 +267,21 @@ def platform_loads(step, y, platform, step_force, hv, work, force):
 @njit
 def step_loads(t, step, y_pred, platform, vel_hist, head, external, out):
     """Loads held over one step: memory of past velocities + excitation + external."""
-    rad, exc = platform.radiation, platform.excitation
+    hydro_held_loads(t, step, y_pred, platform.radiation, platform.excitation, vel_hist, head, out)
+    for i in range(6):
+        out[i] += external[i]
+
+
+@njit
+def hydro_held_loads(t, step, y_pred, rad, exc, vel_hist, head, out):
+    """The hydrodynamic loads held over one step, written into ``out`` (6,): the radiation
+    memory of the past velocities, then the wave excitation at the predicted position.
+    They need only the prediction, not the rotor's loads (a threaded turbine step
+    computes them beside the rotor's stations). ``rad``, ``exc``: the platform's
+    :class:`RadiationArrays` and :class:`ExcitationArrays`."""
     memory_force_history(rad.kernel, rad.row, rad.col, vel_hist, head, out)
     excitation_force(t, y_pred[0], y_pred[1], exc.omega, exc.kx, exc.ky, exc.phase, exc.coeff_re, exc.coeff_im,
                      exc.scale[step], out)
-    for i in range(6):
-        out[i] += external[i]
 
 
 @njit

@@ -64,6 +64,9 @@ class RotorWork(NamedTuple):
     hub: np.ndarray           # (6,) hub loads Fx, Fy, Fz, Mx, My, Mz, shaft frame, about the apex [N, N m]
     azimuth: np.ndarray       # (3,) rotor azimuth of blade 1 [rad], the time [s] and rotor speed [rad/s] it was set at
     root: np.ndarray          # (6,) aerodynamic root moments in-plane, out-of-plane of blades 1-3 [N m]
+    # (threads + 1,) a threaded turbine step's share-out: the stations of the first thread
+    # (which also has the platform's held loads), then each thread's cycles in the last step
+    balance: np.ndarray
 
 
 class RotorArrays(NamedTuple):
@@ -98,7 +101,9 @@ def rotor_arrays(disk: RotorDisk, wind: WindField, shaft_body: np.ndarray, apex_
                                  geometry.apex_body.reshape(3, 1).copy(), np.zeros(3), geometry.shaft_body.copy(),
                                  np.empty((3, 3)))
     work = RotorWork(np.empty((n_pts, 3)), sample_work(n_pts), np.empty((1, 3)), sample_work(1),
-                     np.empty((disk.n_radial, disk.n_azimuth, 3)), np.zeros(6), np.zeros(3), np.full(6, np.nan))
+                     np.empty((disk.n_radial, disk.n_azimuth, 3)), np.zeros(6), np.zeros(3), np.full(6, np.nan),
+                     np.zeros(disk.threads + 1, np.int64))
+    work.balance[0] = disk.n_radial // disk.threads
     return RotorArrays(wind.grid(), disk.arrays(), BemtState.empty(disk).memory(), disk.inflow_state(),
                        disk.airfoil_state(), geometry, kinematics, work)
 
@@ -118,6 +123,18 @@ def rotor_aero_step(t, omega, pitch, warm, rotor):
     apex) and returns (hub-point u, disk-averaged u of Eq. 33), both of the free wind, not
     relative to the moving rotor.
     """
+    hh, ra = rotor_inflow(t, rotor)
+    disk_loads_kernel(t, rotor.work.wind_shaft, omega, pitch, rotor.disk, rotor.memory, rotor.inflow,
+                      rotor.airfoil, warm, rotor.work.hub)
+    rotor_after_loads(t, omega, warm, rotor)
+    return hh, ra
+
+
+@njit(inline="always")
+def rotor_inflow(t, rotor):
+    """The first part of :func:`rotor_aero_step`: the free wind at the sectors and the hub
+    at time t and the relative inflow at the sectors in the shaft frame
+    (``rotor.work.wind_shaft``); returns (hub-point u, disk-averaged u of Eq. 33)."""
     kin, work = rotor.kinematics, rotor.work
     area_w, sector_vel, rot = rotor.geometry.area_weights, kin.sector_vel, kin.rot
     wind_in, wind_shaft = work.wind_in, work.wind_shaft
@@ -135,10 +152,15 @@ def rotor_aero_step(t, omega, pitch, warm, rotor):
             for k in range(3):
                 wind_shaft[i, j, k] = rot[0, k] * wx + rot[1, k] * wy + rot[2, k] * wz
             p += 1
-    disk_loads_kernel(t, wind_shaft, omega, pitch, rotor.disk, rotor.memory, rotor.inflow, rotor.airfoil, warm,
-                      work.hub)
-    # the rotor azimuth (trapezoidal in the rotor speed; restarted at 0 with a cold solve)
-    az = work.azimuth
+    return work.hub_wind[0, 0], ra
+
+
+@njit(inline="always")
+def rotor_after_loads(t, omega, warm, rotor):
+    """The last part of :func:`rotor_aero_step`, once the hub loads are summed: the rotor
+    azimuth (trapezoidal in the rotor speed; restarted at 0 with a cold solve) and the
+    blades' aerodynamic root moments there."""
+    az = rotor.work.azimuth
     if not warm:
         az[0] = 0.0
         az[1] = t
@@ -147,8 +169,7 @@ def rotor_aero_step(t, omega, pitch, warm, rotor):
         az[0] = (az[0] + 0.5 * (t - az[1]) * (omega + az[2])) % (2.0 * math.pi)
         az[1] = t
         az[2] = omega
-    blade_root_aero(az[0], rotor.disk, load_sectors(rotor.memory, rotor.inflow, rotor.airfoil), work.root)
-    return work.hub_wind[0, 0], ra
+    blade_root_aero(az[0], rotor.disk, load_sectors(rotor.memory, rotor.inflow, rotor.airfoil), rotor.work.root)
 
 
 @njit
