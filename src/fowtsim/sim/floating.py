@@ -50,7 +50,8 @@ from fowtsim.sim.platform import (PlatformModel, PlatformState, SimulationUnstab
                                   platform_state, platform_status, step_work, wave_ramp_factor)
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.rotor import (Drivetrain, body_sector_points, check_wind_signal, record_rotor, rotor_aero_step,
-                               rotor_after_loads, rotor_arrays, rotor_inflow, rotor_platform_loads, rotor_pose)
+                               hub_wind_and_disk_average, rotor_after_loads, rotor_arrays, rotor_platform_loads,
+                               rotor_pose, station_inflow)
 from fowtsim.sim.state import C_WIND_OP, FLOATING_ROTOR_CHANNELS as ROTOR_CHANNELS, LOOP_STATUS
 from fowtsim.sim.state import N_ROTOR_RECORD, N_TURBINE_STATE as N_STATE, OMEGA, PLATFORM_CHANNELS, ROTOR_LOAD_CHANNELS
 from fowtsim.sim.state import PLATFORM_ACCELERATION_CHANNELS, channel_variables, rotor_channels
@@ -90,11 +91,12 @@ def floating_rotor(t, y, pitch, torque, scale, warm, rotor, gear, rotor_force):
 
 
 @njit(parallel=True)
-def stations_beside_held_loads(wind, omega, pitch, disk, memory, t, step, y_pred, rad, exc, vel_hist, head, held,
-                               balance):
-    """The rotor's stations (warm) and the hydrodynamic held loads (:func:`hydro_held_loads`,
-    into ``held``) on the disk's threads at once, one share each; returns the residual
-    evaluations. Each station writes only its own rows and scratch slab and the held loads
+def stations_beside_held_loads(grid, sector_xyz, sector_vel, rot, wind_in, offsets, weights, wind, omega, pitch, disk,
+                               memory, t, step, y_pred, rad, exc, vel_hist, head, held, balance):
+    """The rotor's stations (their wind, :func:`fowtsim.sim.rotor.station_inflow`, then their
+    warm BEMT) and the hydrodynamic held loads (:func:`hydro_held_loads`, into ``held``) on
+    the disk's threads at once, one share each; returns the residual evaluations. Each
+    station writes only its own points, rows and scratch slab and the held loads
     only ``held``: the same numbers whichever thread computes them. The first share is the
     held loads and ``balance[0]`` stations, the others split the rest; each share's time
     (``balance[1:]``, processor cycles) moves a station between the first share and the others
@@ -116,6 +118,7 @@ def stations_beside_held_loads(wind, omega, pitch, disk, memory, t, step, y_pred
             lo = first + rest * (packet - 1) // (packets - 1)
             hi = first + rest * packet // (packets - 1)
         for i in range(lo, hi):
+            station_inflow(i, t, grid, sector_xyz, sector_vel, rot, wind_in, offsets, weights, wind)
             n_eval += solve_one_station(i, i, wind, omega, pitch, disk, memory, True)
         balance[1 + packet] = cycle_counter() - start
     rebalance(balance, n_r, packets)
@@ -163,10 +166,12 @@ def _rotor_beside_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor,
     kin, work = rotor.kinematics, rotor.work
     omega = y_pred[OMEGA]
     rotor_pose(y_pred[:6], y_pred[6:12], rotor.geometry, kin)
-    hh, ra = rotor_inflow(t, rotor)
-    solved = stations_beside_held_loads(work.wind_shaft, omega, pitch, disk, rotor.memory, t, step, y_pred,
-                                        platform.radiation, platform.excitation, state.vel_hist, state.counters[1],
-                                        held, work.balance)
+    sample = work.sector_sample
+    solved = stations_beside_held_loads(rotor.wind, kin.sector_xyz, kin.sector_vel, kin.rot, work.wind_in,
+                                        sample.offsets, sample.weights, work.wind_shaft, omega, pitch, disk,
+                                        rotor.memory, t, step, y_pred, platform.radiation, platform.excitation,
+                                        state.vel_hist, state.counters[1], held, work.balance)
+    hh, ra = hub_wind_and_disk_average(t, rotor)
     disk_loads_solved(t, work.wind_shaft, omega, pitch, disk, rotor.memory, rotor.inflow, rotor.airfoil, True,
                       work.hub, solved)
     rotor_after_loads(t, omega, True, rotor)

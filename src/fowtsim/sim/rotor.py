@@ -156,6 +156,37 @@ def rotor_inflow(t, rotor):
 
 
 @njit(inline="always")
+def station_inflow(i, t, grid, sector_xyz, sector_vel, rot, wind_in, offsets, weights, wind_shaft):
+    """:func:`rotor_inflow` for station i's sectors only (the points i N_theta .. (i + 1)
+    N_theta - 1): their free wind and relative inflow in the shaft frame, the same numbers
+    point by point, for a threaded step that samples each station beside its solve."""
+    n_t = wind_shaft.shape[1]
+    p0 = i * n_t
+    p1 = p0 + n_t
+    sample_field(grid, t, sector_xyz[:, p0:p1], wind_in[p0:p1], SampleWork(offsets[p0:p1], weights[:, p0:p1]))
+    for j in range(n_t):
+        p = p0 + j
+        wx = wind_in[p, 0] - sector_vel[0, p]
+        wy = wind_in[p, 1] - sector_vel[1, p]
+        wz = wind_in[p, 2] - sector_vel[2, p]
+        for k in range(3):
+            wind_shaft[i, j, k] = rot[0, k] * wx + rot[1, k] * wy + rot[2, k] * wz
+
+
+@njit(inline="always")
+def hub_wind_and_disk_average(t, rotor):
+    """The rest of :func:`rotor_inflow` once every station's free wind is in
+    ``rotor.work.wind_in``: the wind at the hub, and (hub-point u, disk-averaged u)."""
+    work = rotor.work
+    sample_field(rotor.wind, t, rotor.kinematics.hub_xyz, work.hub_wind, work.hub_sample)
+    area_w, wind_in = rotor.geometry.area_weights, work.wind_in
+    ra = 0.0
+    for p in range(area_w.shape[0]):
+        ra += area_w[p] * wind_in[p, 0]
+    return work.hub_wind[0, 0], ra
+
+
+@njit(inline="always")
 def rotor_after_loads(t, omega, warm, rotor):
     """The last part of :func:`rotor_aero_step`, once the hub loads are summed: the rotor
     azimuth (trapezoidal in the rotor speed; restarted at 0 with a cold solve) and the
