@@ -76,7 +76,10 @@ def main() -> dict:
 
     set_threads(THREADS)
     threaded = disk.with_threads(THREADS)
-    simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt), threaded)  # compile or load the cache
+    short = PlatformModel.build(platform, waves, dt=dt, duration=10 * dt)
+    simulate(short, threaded)  # compile or load the cache
+    if THREADS > 1:
+        simulate(short, disk.with_threads(1))  # the one-thread loop too, or its compilation is timed
     loop_s, ds = simulate(model, threaded)
     steps = model.n_steps
     peak_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
@@ -96,7 +99,7 @@ def main() -> dict:
     for key, (flag, variant) in variants.items():
         if flag not in sys.argv:
             continue
-        simulate(PlatformModel.build(platform, waves, dt=dt, duration=10 * dt), variant)
+        simulate(short, variant)
         costs, base_loops, model_loops = [], [], []
         for pair in range(PAIRS):
             base_s = loop_s if pair == 0 else simulate(model, threaded)[0]

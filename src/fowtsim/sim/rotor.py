@@ -136,23 +136,24 @@ def rotor_inflow(t, rotor):
     at time t and the relative inflow at the sectors in the shaft frame
     (``rotor.work.wind_shaft``); returns (hub-point u, disk-averaged u of Eq. 33)."""
     kin, work = rotor.kinematics, rotor.work
-    area_w, sector_vel, rot = rotor.geometry.area_weights, kin.sector_vel, kin.rot
     wind_in, wind_shaft = work.wind_in, work.wind_shaft
-    n_r, n_t = wind_shaft.shape[0], wind_shaft.shape[1]
     sample_field(rotor.wind, t, kin.sector_xyz, wind_in, work.sector_sample)
-    sample_field(rotor.wind, t, kin.hub_xyz, work.hub_wind, work.hub_sample)
-    ra = 0.0
-    p = 0
-    for i in range(n_r):
-        for j in range(n_t):
-            ra += area_w[p] * wind_in[p, 0]
-            wx = wind_in[p, 0] - sector_vel[0, p]
-            wy = wind_in[p, 1] - sector_vel[1, p]
-            wz = wind_in[p, 2] - sector_vel[2, p]
-            for k in range(3):
-                wind_shaft[i, j, k] = rot[0, k] * wx + rot[1, k] * wy + rot[2, k] * wz
-            p += 1
-    return work.hub_wind[0, 0], ra
+    for i in range(wind_shaft.shape[0]):
+        _shaft_inflow(i, wind_in, kin.sector_vel, kin.rot, wind_shaft)
+    return hub_wind_and_disk_average(t, rotor)
+
+
+@njit(inline="always")
+def _shaft_inflow(i, wind_in, sector_vel, rot, wind_shaft):
+    # station i's relative inflow (free wind minus the sector's velocity) in the shaft frame
+    n_t = wind_shaft.shape[1]
+    for j in range(n_t):
+        p = i * n_t + j
+        wx = wind_in[p, 0] - sector_vel[0, p]
+        wy = wind_in[p, 1] - sector_vel[1, p]
+        wz = wind_in[p, 2] - sector_vel[2, p]
+        for k in range(3):
+            wind_shaft[i, j, k] = rot[0, k] * wx + rot[1, k] * wy + rot[2, k] * wz
 
 
 @njit(inline="always")
@@ -164,13 +165,7 @@ def station_inflow(i, t, grid, sector_xyz, sector_vel, rot, wind_in, offsets, we
     p0 = i * n_t
     p1 = p0 + n_t
     sample_field(grid, t, sector_xyz[:, p0:p1], wind_in[p0:p1], SampleWork(offsets[p0:p1], weights[:, p0:p1]))
-    for j in range(n_t):
-        p = p0 + j
-        wx = wind_in[p, 0] - sector_vel[0, p]
-        wy = wind_in[p, 1] - sector_vel[1, p]
-        wz = wind_in[p, 2] - sector_vel[2, p]
-        for k in range(3):
-            wind_shaft[i, j, k] = rot[0, k] * wx + rot[1, k] * wy + rot[2, k] * wz
+    _shaft_inflow(i, wind_in, sector_vel, rot, wind_shaft)
 
 
 @njit(inline="always")
