@@ -364,6 +364,7 @@ class FloatingTurbine:
         self.rotor = RotorOnPlatform(self.turbine, self.disk, self.wind)
         self.apex_body = self.rotor.apex_body
         self.ramp = wave_ramp_factor(np.arange(self.platform.n_steps + 1) * self.platform.dt, self.thrust_ramp)
+        self.last_share_out = None  # set by run(): a threaded disk's share-out of its last step
 
     # -- set-up ------------------------------------------------------------------------
     def rotor_loads_at(self, q: np.ndarray, rotor_speed: float, pitch: float, torque: float) -> np.ndarray:
@@ -431,8 +432,7 @@ class FloatingTurbine:
         model = self.platform
         run, meta = self.prepare(rotor_speed, pitch, torque, q0, v0, external_force, meta)
         rec = run.records
-        # a threaded disk's share-out of its last step (first thread's stations, each thread's
-        # cycles; see stations_beside_held_loads), read by diagnostics and tests; None on one thread
+        # first thread's stations, each thread's cycles (stations_beside_held_loads); None on one thread
         self.last_share_out = run.rotor.work.balance if self.disk.threads > 1 else None
         try:
             if model.mooring_model != "moordyn" and compiled_controller(self.controller):
