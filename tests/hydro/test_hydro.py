@@ -45,6 +45,23 @@ def test_excitation_at_a_displaced_position_is_phase_shifted(volturn):
         np.testing.assert_allclose(out, expected, rtol=1e-10, atol=1e-6 * np.abs(xi).max())
 
 
+def test_excitation_of_an_irregular_sea_late_in_an_hour(volturn):
+    """A thousand JONSWAP components at t = 3600 s (phases of ~1e4 rad) and a displaced
+    platform: the compiled sum equals the complex exponential sum (numpy's sin and cos)."""
+    waves = WaveRealisation.irregular_jonswap(8.5, 13.1, gamma=2.75, duration=3600.0, dt=0.0655, seed=1,
+                                              depth=volturn.water_depth)
+    exc = ExcitationComponents.build(volturn.hydro, waves)
+    assert waves.omega.size > 500
+    coeff = exc.coeff_re + 1j * exc.coeff_im
+    for t, surge, sway in ((3599.9, 17.3, -0.4), (1234.5, -3.0, 2.0)):
+        out = np.zeros(6)
+        excitation_force(t, surge, sway, exc.omega, exc.kx, exc.ky, exc.phase, exc.coeff_re, exc.coeff_im,
+                         0.5, out)
+        theta = exc.omega * t - exc.kx * surge - exc.ky * sway + exc.phase
+        expected = 0.5 * (coeff * np.exp(1j * theta)).real.sum(axis=1)
+        np.testing.assert_allclose(out, expected, rtol=1e-12, atol=1e-12 * np.abs(expected).max())
+
+
 def test_morison_drag_of_a_platform_moving_in_still_water(volturn):
     """Surge: the 4 columns (20 m below water) and the two pontoons at +-60 deg see the
     normal flow u sin 60 on their 7 m high sides; heave: only the 12.5 m wide pontoon

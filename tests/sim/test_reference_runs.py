@@ -11,7 +11,15 @@ AVX-512 against the recording of 2026-12-16, the code and the package versions u
 (bb451ff; the platform-only case still matched). Where the last bit comes from was not
 located (a candidate: numpy picks its exp, arccos, ... kernels by the CPU's SIMD level).
 So a run must match one recording wholly, every channel to 1e-9; each file records the
-host it was made on (``_host``)."""
+host it was made on (``_host``).
+
+Re-recorded 2026-12-18 on the AMD EPYC host for the wave excitation's vectorised sine and
+cosine (fowtsim._numerics.trig, within one unit in the last place of the C library's): the
+coupled cases moved by at most 7.8e-12 of range, the platform case's surge, heave, pitch and
+line tensions by 4e-15 of range, its roll, sway and their rates (about 1e-6 in size, the
+mooring's asymmetry) by 2e-15 absolute, 1.8e-9 of their range. The recording of the
+2026-12-16 host went with it: it recorded the earlier sine and cosine, and that host is not
+here to record the new ones."""
 
 from __future__ import annotations
 

@@ -8,12 +8,12 @@ database at the wave heading b (WAMIT's e^{+i omega t} convention).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from fowtsim._numerics import njit
+from fowtsim._numerics.trig import sincos
 from fowtsim.model.platform import HydroDatabase
 from fowtsim.waves.realisation import WaveRealisation
 
@@ -49,11 +49,18 @@ class ExcitationComponents:
 def excitation_force(t, x, y, omega, kx, ky, phase, coeff_re, coeff_im, scale, out):
     """Add ``scale`` times the excitation at time t and platform position (x, y) to
     ``out`` (6,); ``scale`` < 1 while the waves are ramped in."""
+    n = omega.size
+    sin_theta = np.empty(n)
+    cos_theta = np.empty(n)
+    # the phases' sines and cosines first, in a loop the compiler vectorises (a thousand
+    # components: the C library's sin and cos, one call each, were two thirds of a
+    # platform step); then the sums, component by component in order
+    for j in range(n):
+        sin_theta[j], cos_theta[j] = sincos(omega[j] * t - kx[j] * x - ky[j] * y + phase[j])
     f0 = f1 = f2 = f3 = f4 = f5 = 0.0
-    for j in range(omega.size):
-        theta = omega[j] * t - kx[j] * x - ky[j] * y + phase[j]
-        c = math.cos(theta)
-        s = math.sin(theta)
+    for j in range(n):
+        c = cos_theta[j]
+        s = sin_theta[j]
         f0 += coeff_re[0, j] * c - coeff_im[0, j] * s
         f1 += coeff_re[1, j] * c - coeff_im[1, j] * s
         f2 += coeff_re[2, j] * c - coeff_im[2, j] * s
