@@ -98,8 +98,13 @@ def memory_force_history(kernel, row, col, history, head, out):
     n = kernel.shape[0]
     for d in range(6):
         out[d] = 0.0
+    # slot = (head - m) mod n, stepped down and wrapped: a remainder per lag is an integer
+    # division, which cost as much as the lag's products
+    slot = head
     for m in range(1, n):
-        slot = (head - m) % n
+        slot -= 1
+        if slot < 0:
+            slot += n
         for p in range(row.size):
             out[row[p]] -= kernel[m, p] * history[slot, col[p]]
 
