@@ -3,8 +3,9 @@
 ``math.sin`` and ``math.cos`` call the C library once per angle (a call, and branches on the
 argument's size inside it), so a loop over a thousand wave components cannot use the
 processor's vector units. :func:`sincos_into` computes them in straight-line arithmetic:
-the argument reduced by pi/2 in three parts (Cody and Waite; exact for |x| below about
-2^19 pi/2, far beyond the ~1e4 rad an hour of waves reaches), then fdlibm's minimax
+the argument reduced by pi/2 in three parts (Cody and Waite: the first two products exact
+for |x| below about 2^20 pi/2, the remainder then good to about 1e-21 rad, far beyond the
+~1e4 rad an hour of waves reaches; tested to 8e5), then fdlibm's minimax
 polynomials of the reduced angle (Sun Microsystems' __kernel_sin and __kernel_cos, the
 compensated form of the cosine), and the quadrant chosen by selects, not branches. The
 result is within about one unit in the last place of the correctly rounded value (the C
