@@ -1,0 +1,25 @@
+"""The perf map names a kernel compiled in the process at its machine-code address.
+Kind: behaviour."""
+
+from __future__ import annotations
+
+import ctypes
+
+from fowtsim._numerics import njit
+from fowtsim._numerics.profiling import write_perf_map
+
+
+def test_a_kernel_compiled_here_is_named(tmp_path):
+    @njit(cache=False)
+    def _perf_map_probe(x):
+        return 2.0 * x + 1.0
+
+    assert _perf_map_probe(1.0) == 3.0
+    path = write_perf_map(tmp_path / "perf.map")
+    rows = [line.split(" ", 2) for line in path.read_text().splitlines()]
+    named = [row for row in rows if "_perf_map_probe" in row[2]]
+    assert named, "the probe kernel is not in the map"
+    start, size = int(named[0][0], 16), int(named[0][1], 16)
+    assert start > 0 and 0 < size <= 0x100000
+    assert ctypes.string_at(start, 1)  # the address is mapped: machine code is there
+    assert all(int(a, 16) < int(b, 16) for (a, _, _), (b, _, _) in zip(rows, rows[1:]))  # in address order
