@@ -3,8 +3,6 @@ Kind: behaviour."""
 
 from __future__ import annotations
 
-import ctypes
-
 from fowtsim._numerics import njit
 from fowtsim._numerics.profiling import write_perf_map
 
@@ -20,6 +18,7 @@ def test_a_kernel_compiled_here_is_named(tmp_path):
     named = [row for row in rows if "_perf_map_probe" in row[2]]
     assert named, "the probe kernel is not in the map"
     start, size = int(named[0][0], 16), int(named[0][1], 16)
-    assert start > 0 and 0 < size <= 0x100000
-    assert ctypes.string_at(start, 1)  # the address is mapped: machine code is there
+    compiled = _perf_map_probe.overloads[_perf_map_probe.signatures[0]]
+    assert start == compiled.library.get_pointer_to_function(compiled.fndesc.llvm_func_name)
+    assert 0 < size <= 0x100000
     assert all(int(a, 16) < int(b, 16) for (a, _, _), (b, _, _) in zip(rows, rows[1:]))  # in address order

@@ -8,7 +8,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fowtsim._numerics.trig import sincos_into
+from fowtsim._numerics import njit
+from fowtsim._numerics.trig import sincos
+
+
+@njit(cache=False)
+def sincos_into(x, sin_out, cos_out):
+    # a loop over many angles, as the wave excitation uses it
+    for j in range(x.size):
+        sin_out[j], cos_out[j] = sincos(x[j])
 
 
 @pytest.mark.parametrize("half_width", [1.0, 100.0, 2.0e4, 8.0e5])

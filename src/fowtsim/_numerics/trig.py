@@ -2,7 +2,8 @@
 
 ``math.sin`` and ``math.cos`` call the C library once per angle (a call, and branches on the
 argument's size inside it), so a loop over a thousand wave components cannot use the
-processor's vector units. :func:`sincos_into` computes them in straight-line arithmetic:
+processor's vector units. :func:`sincos` computes them in straight-line arithmetic, inlined
+into such a loop:
 the argument reduced by pi/2 in three parts (Cody and Waite: the first two products exact
 for |x| below about 2^20 pi/2, the remainder then good to about 1e-21 rad, far beyond the
 ~1e4 rad an hour of waves reaches; tested to 8e5), then fdlibm's minimax
@@ -43,12 +44,3 @@ def sincos(x: float) -> tuple[float, float]:
     s = -s if q & 2 else s
     c = -c if (q + 1) & 2 else c
     return s, c
-
-
-@njit
-def sincos_into(x, sin_out, cos_out) -> None:
-    """sin_out[j], cos_out[j] = sin x[j], cos x[j] (arrays of one length)."""
-    for j in range(x.size):
-        s, c = sincos(x[j])
-        sin_out[j] = s
-        cos_out[j] = c
