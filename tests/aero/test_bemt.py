@@ -104,3 +104,23 @@ def test_physical_signs(disk):
 def test_counters_report_work(disk):
     out, _, _, n = _solve(disk, 10, [10.0], [30.0], 0.0)
     assert n >= 3  # a cold solve scans a bracket and refines it
+
+
+def test_loss_factor_against_prandtl():
+    """The tabulated loss factor F = F_tip F_hub against (2/pi) acos(exp(-c / |sin phi|)) for
+    each loss, over the station constants of a blade (tip and hub ends included) and every
+    |sin phi| from 0 to 1, on both sides of the table's switch at c / |sin phi| = 0.5."""
+    c = np.concatenate([np.geomspace(1e-3, 29.9, 400), [0.0, 0.015, 0.5, 2.0, 30.0, np.inf]])
+    s = np.concatenate([np.linspace(0.0, 1.0, 2001), np.geomspace(1e-6, 1.0, 500)])
+    C, S = np.meshgrid(c, s)
+
+    def exact(c, s):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            f = c / s
+        return np.where(f < 30.0, 2.0 / np.pi * np.arccos(np.exp(-np.where(f < 30.0, f, 0.0))), 1.0)
+
+    for c_hub in (np.inf, 0.44, 3.1):
+        got = np.array([bemt._loss_factor(ct, c_hub, sv) for ct, sv in zip(C.ravel(), S.ravel())])
+        want = np.maximum(exact(C.ravel(), S.ravel()) * exact(c_hub, S.ravel()), 1e-12)
+        assert np.all(np.isfinite(got))
+        assert np.max(np.abs(got - want)) < 2e-8

@@ -19,7 +19,15 @@ coupled cases moved by at most 7.8e-12 of range, the platform case's surge, heav
 line tensions by 4e-15 of range, its roll, sway and their rates (about 1e-6 in size, the
 mooring's asymmetry) by 2e-15 absolute, 1.8e-9 of their range. The recording of the
 2026-12-16 host went with it: it recorded the earlier sine and cosine, and that host is not
-here to record the new ones."""
+here to record the new ones.
+
+Re-recorded 2026-12-20 on an AMD EPYC host (family 23 model 1; the 2026-12-18 recording
+still matched it wholly) for the Prandtl factor tabulated against |sin phi| / c
+(fowtsim.aero.bemt, within 3e-9 of the exact factor where the earlier table was within
+9e-9): the factor moved by up to 9.7e-9 and the hub loads by up to 1e-9 of the largest
+component; the channels moved by at most 9.0e-8 of range (blade-root moments of the fixed
+case; medians 3.1e-9, 1.7e-9 and 9.3e-9 for the three coupled cases); the platform case,
+which has no rotor, is unchanged."""
 
 from __future__ import annotations
 

@@ -80,7 +80,8 @@ def station_loss_constants(n_blades: float, r: float, hub_radius: float, tip_rad
 
 # Prandtl's factor (2/pi) acos(exp(-f)) tabulated against s = sqrt(f), in which it is
 # smooth (it grows like sqrt(f) at 0): linear interpolation on this grid is within 2e-8
-# of the exact value and replaces an exp and an acos (a third of the cost of a residual).
+# of the exact value (9e-9 measured) and replaces an exp and an acos (a third of the cost of
+# a residual). The solve uses it only where f < 0.5 (the table in 1 / f below serves the rest).
 _LOSS_TABLE_N = 16384
 _LOSS_S_MAX = math.sqrt(_LOSS_CUTOFF)
 _LOSS_INV_DS = _LOSS_TABLE_N / _LOSS_S_MAX
@@ -99,19 +100,45 @@ def prandtl_factor(f):
     return (1.0 - w) * _LOSS_TABLE[k0] + w * _LOSS_TABLE[k0 + np.uint64(1)]
 
 
+# The same factor against x = |sin(phi)| / c = 1 / f, the form the solve uses: the station's
+# 1 / c is loop-invariant, so an evaluation multiplies where f = c / |sin(phi)| divided and
+# indexes the table without a square root (the division and the root were on the path from
+# one secant step to the next). F(x) is smooth on 0 <= x <= _LOSS_X_MAX (|F''| < 3): linear
+# interpolation on this grid is within 3e-9 of the exact value. Beyond it (f < 0.5: two or
+# three stations at the tip and the first at the hub) the table in sqrt(f) above serves.
+_LOSS_X_N = 16384
+_LOSS_X_MAX = 2.0
+_LOSS_X_MIN = 1.0 / _LOSS_CUTOFF
+_LOSS_X_INV_DX = _LOSS_X_N / _LOSS_X_MAX
+_LOSS_X_TABLE = np.ones(_LOSS_X_N + 1)
+_LOSS_X_TABLE[1:] = 2.0 / np.pi * np.arccos(np.exp(-1.0 / np.linspace(0.0, _LOSS_X_MAX, _LOSS_X_N + 1)[1:]))
+
+
+@njit(inline="always")
+def _station_factor(c, abs_sin_phi):
+    """Prandtl's factor of one loss with constant ``c`` (0 < c < cutoff) at |sin(phi)|."""
+    x = abs_sin_phi * (1.0 / c)
+    if x <= _LOSS_X_MIN:
+        return 1.0
+    if x < _LOSS_X_MAX:
+        x *= _LOSS_X_INV_DX  # exact: a power of two, so x < _LOSS_X_N
+        k = int(x)
+        w = x - k
+        k0 = np.uint64(k)  # non-negative: unsigned, so no wraparound check is compiled in
+        return (1.0 - w) * _LOSS_X_TABLE[k0] + w * _LOSS_X_TABLE[k0 + np.uint64(1)]
+    f = c / abs_sin_phi
+    return prandtl_factor(f) if f < _LOSS_CUTOFF else 1.0
+
+
 @njit(inline="always")
 def _loss_factor(c_tip, c_hub, abs_sin_phi):
     # |sin(phi)| <= 1, so f >= c: a station whose constant is past the cutoff has no loss
-    # at any inflow angle and needs no division (the outer two thirds for the hub loss)
+    # at any inflow angle (the outer two thirds for the hub loss)
     f_total = 1.0
     if c_tip < _LOSS_CUTOFF:
-        f = c_tip / abs_sin_phi
-        if f < _LOSS_CUTOFF:
-            f_total = prandtl_factor(f)
+        f_total = _station_factor(c_tip, abs_sin_phi)
     if c_hub < _LOSS_CUTOFF:
-        f = c_hub / abs_sin_phi
-        if f < _LOSS_CUTOFF:
-            f_total *= prandtl_factor(f)
+        f_total *= _station_factor(c_hub, abs_sin_phi)
     return max(f_total, 1e-12)
 
 
