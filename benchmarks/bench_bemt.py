@@ -24,8 +24,8 @@ import numpy as np  # noqa: E402
 from fowtsim._numerics import njit  # noqa: E402
 from fowtsim.aero.dynamic_inflow import DynamicInflow  # noqa: E402
 from fowtsim.aero.rotor import BemtState, RotorDisk, disk_loads, disk_loads_kernel  # noqa: E402
-from fowtsim.aero.unsteady_airfoil import UnsteadyAirfoil  # noqa: E402
 from fowtsim.aero.steady import steady_inflow  # noqa: E402
+from fowtsim.aero.unsteady_airfoil import UnsteadyAirfoil  # noqa: E402
 from fowtsim.io.turbines import load_turbine  # noqa: E402
 
 
