@@ -88,16 +88,21 @@ _LOSS_INV_DS = _LOSS_TABLE_N / _LOSS_S_MAX
 _LOSS_TABLE = 2.0 / np.pi * np.arccos(np.exp(-np.linspace(0.0, _LOSS_S_MAX, _LOSS_TABLE_N + 1) ** 2))
 
 
+@njit(inline="always")
+def _interpolate(table, k, x):
+    """Linear interpolation in ``table`` between samples k and k + 1 at fractional index x."""
+    w = x - k
+    k0 = np.uint64(k)  # non-negative: unsigned, so no wraparound check is compiled in
+    return (1.0 - w) * table[k0] + w * table[k0 + np.uint64(1)]
+
+
 @njit
 def prandtl_factor(f):
     """(2/pi) acos(exp(-f)) for f >= 0, from the table (1 beyond the cutoff)."""
     if f >= _LOSS_CUTOFF:
         return 1.0
     x = math.sqrt(f) * _LOSS_INV_DS
-    k = min(int(x), _LOSS_TABLE_N - 1)
-    w = x - k
-    k0 = np.uint64(k)  # non-negative: unsigned, so no wraparound check is compiled in
-    return (1.0 - w) * _LOSS_TABLE[k0] + w * _LOSS_TABLE[k0 + np.uint64(1)]
+    return _interpolate(_LOSS_TABLE, min(int(x), _LOSS_TABLE_N - 1), x)
 
 
 # The same factor against x = |sin(phi)| / c = 1 / f, the form the solve uses: the station's
@@ -122,10 +127,7 @@ def _station_factor(c, abs_sin_phi):
         return 1.0
     if x < _LOSS_X_MAX:
         x *= _LOSS_X_INV_DX  # exact: a power of two, so x < _LOSS_X_N
-        k = int(x)
-        w = x - k
-        k0 = np.uint64(k)  # non-negative: unsigned, so no wraparound check is compiled in
-        return (1.0 - w) * _LOSS_X_TABLE[k0] + w * _LOSS_X_TABLE[k0 + np.uint64(1)]
+        return _interpolate(_LOSS_X_TABLE, int(x), x)
     f = c / abs_sin_phi
     return prandtl_factor(f) if f < _LOSS_CUTOFF else 1.0
 
