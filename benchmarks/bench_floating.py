@@ -16,9 +16,12 @@ model's, one after the other) and gives their median, ``*_cost_pairs``, and
 disturbed; ``timeit``'s reasoning).
 ``end_to_end_s``: the same hour as a
 user runs it, ``fowtsim.simulate`` of ``examples/floating/dlc16_12mps_modified.yaml``
-from the case file to the written NetCDF and statistics, the turbulence generated (the
-wind-field cache off); ``end_to_end_cached_s`` the same with the field from the cache
-(the other cases of a sweep that share it). With ``--threads N`` (issue 15) the disk's
+from the case file to the written NetCDF and statistics, as a first run on the machine:
+the turbulence generated and the steady schedule made (the disk caches of
+``$FOWTSIM_CACHE_DIR`` empty, the schedule this process made forgotten; the compiled
+kernels are loaded from their cache as usual); ``end_to_end_cached_s`` the same with the
+field and the schedule from the disk caches (a later run, or the other cases of a sweep
+that share them). With ``--threads N`` (issue 15) the disk's
 stations are solved on N threads: the hour also runs on one thread in the same process
 and the line adds ``threads``, ``loop_s_one_thread`` and ``thread_speedup`` (the
 one-thread loop's time over the N-thread one); the end-to-end runs use N threads.
@@ -129,21 +132,25 @@ def end_to_end() -> dict:
     from pathlib import Path
 
     import fowtsim
+    from fowtsim.cases import control_study
 
     case = Path(__file__).resolve().parents[1] / "examples" / "floating" / "dlc16_12mps_modified.yaml"
     out: dict = {}
+    original = os.environ.get("FOWTSIM_CACHE_DIR")
     with tempfile.TemporaryDirectory() as scratch:
-        from fowtsim.cases import wind_cache as cache
-
-        original = cache.cache_dir
-        cache.cache_dir = lambda: Path(scratch) / "wind"  # an empty wind cache, the kernels' as usual
+        # empty disk caches (wind, schedule); the kernels' folder was fixed at import
+        os.environ["FOWTSIM_CACHE_DIR"] = scratch
         try:
             for key in ("end_to_end_s", "end_to_end_cached_s"):
+                control_study._STEADY_POINTS.clear()  # as a new process: the schedule from disk or made
                 t0 = time.perf_counter()
                 fowtsim.simulate(case, Path(scratch) / "out", threads=THREADS)
                 out[key] = time.perf_counter() - t0
         finally:
-            cache.cache_dir = original
+            if original is None:
+                del os.environ["FOWTSIM_CACHE_DIR"]
+            else:
+                os.environ["FOWTSIM_CACHE_DIR"] = original
     return out
 
 

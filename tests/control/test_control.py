@@ -308,7 +308,7 @@ def test_a_non_finite_command_stops_the_bottom_fixed_run_at_its_step(iea15, setu
     assert partial.time.size == 1 and np.isfinite(partial.RotSpeed.values).all()
 
 
-def test_steady_points_are_made_once_per_turbine_and_disk(monkeypatch):
+def test_steady_points_are_made_once_per_turbine_and_disk(monkeypatch, tmp_path):
     """A second schedule of a turbine of the same content and disk makes no steady solve and
     gives the same numbers to the last bit, also for the operating point solved after it
     (the steady solver's warm start is carried); another turbine or another disk solves."""
@@ -320,6 +320,7 @@ def test_steady_points_are_made_once_per_turbine_and_disk(monkeypatch):
     from fowtsim.io.turbines import load_turbine
 
     monkeypatch.setattr(control_study, "_STEADY_POINTS", OrderedDict())
+    monkeypatch.setenv("FOWTSIM_CACHE_DIR", str(tmp_path))  # an empty disk cache: nothing kept from before
     solves = []
     original = SteadyRotor.loads
     monkeypatch.setattr(SteadyRotor, "loads", lambda self, *a: solves.append(1) or original(self, *a))
@@ -343,3 +344,61 @@ def test_steady_points_are_made_once_per_turbine_and_disk(monkeypatch):
     before = len(solves)
     control_schedule(base, 12, 6)
     assert len(solves) > before + 100
+
+
+def test_steady_points_kept_on_disk_for_other_processes(monkeypatch, tmp_path):
+    """A process that finds a schedule on disk (same turbine, disk and code) makes no steady
+    solve and gets the same numbers to the last bit as the process that made it, also for
+    an operating point solved after it; a file that is not whole is made again with the
+    same numbers; other code (another source hash) never reads it; with
+    FOWTSIM_SCHEDULE_CACHE=off nothing is written."""
+    from collections import OrderedDict
+
+    from fowtsim.cases import control_study
+    from fowtsim.cases.control_study import control_schedule
+    from fowtsim.io.turbines import load_turbine
+
+    monkeypatch.setenv("FOWTSIM_CACHE_DIR", str(tmp_path))
+    solves = []
+    original = SteadyRotor.loads
+    monkeypatch.setattr(SteadyRotor, "loads", lambda self, *a: solves.append(1) or original(self, *a))
+    names = ("wind_speed", "rotor_speed", "pitch", "generator_torque", "pitch_kp", "pitch_ki", "k_beta", "k_tau",
+             "k_beta_linear", "k_tau_linear")
+
+    def new_process():
+        monkeypatch.setattr(control_study, "_STEADY_POINTS", OrderedDict())
+        made = len(solves)
+        cs, schedule, _ = control_schedule(load_turbine("IEA-15-240-RWT"), 12, 8)
+        return cs, schedule, len(solves) - made
+
+    first_cs, first, made = new_process()
+    assert made > 100
+    files = list((tmp_path / "schedule").glob("*.npz"))
+    assert len(files) == 1
+    after_first = first.operating_point(13.3)
+
+    again_cs, again, made = new_process()
+    assert made == 0
+    for name in names:
+        assert np.array_equal(getattr(again_cs, name), getattr(first_cs, name)), name
+    assert again.rated_wind_speed == first.rated_wind_speed
+    assert again.operating_point(13.3) == after_first
+
+    files[0].write_bytes(files[0].read_bytes()[:1000])  # cut short, as by a full disk
+    remade_cs, remade, made = new_process()
+    assert made > 100
+    for name in names:
+        assert np.array_equal(getattr(remade_cs, name), getattr(first_cs, name)), name
+    assert remade.operating_point(13.3) == after_first
+
+    monkeypatch.setattr(control_study, "fowtsim_source_hash", lambda: "another fowtsim")
+    _, _, made = new_process()
+    assert made > 100
+    assert len(list((tmp_path / "schedule").glob("*.npz"))) == 2
+
+    monkeypatch.setenv("FOWTSIM_SCHEDULE_CACHE", "off")
+    for path in (tmp_path / "schedule").glob("*.npz"):
+        path.unlink()
+    _, _, made = new_process()
+    assert made > 100
+    assert not list((tmp_path / "schedule").glob("*.npz"))

@@ -33,6 +33,12 @@ def cache_root() -> Path:
     return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "fowtsim"
 
 
+def cache_enabled(variable: str) -> bool:
+    """Whether the disk cache switched by the environment variable ``variable`` is on (it
+    is unless set to off, 0, false or no)."""
+    return os.environ.get(variable, "on").strip().lower() not in ("off", "0", "false", "no")
+
+
 def source_hash(package: Path | None = None) -> str:
     """A hash of the Python sources under ``package`` (default: fowtsim's own) and the
     numba version (16 hex digits)."""
@@ -44,9 +50,16 @@ def source_hash(package: Path | None = None) -> str:
     return digest.hexdigest()[:16]
 
 
+@functools.lru_cache(maxsize=1)
+def fowtsim_source_hash() -> str:
+    """:func:`source_hash` of fowtsim itself, made once per process: what results cached on
+    disk that depend on fowtsim's code (the kernels, the steady schedules) are keyed by."""
+    return source_hash()
+
+
 if not os.environ.get("NUMBA_CACHE_DIR"):
     # must be set before the first kernel is decorated: numba's cache locator reads it then
-    numba.config.CACHE_DIR = str(cache_root() / "numba" / source_hash())
+    numba.config.CACHE_DIR = str(cache_root() / "numba" / fowtsim_source_hash())
 
 
 def njit(func: Callable | None = None, /, **kwargs: Any) -> Callable:

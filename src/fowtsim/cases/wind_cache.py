@@ -30,7 +30,7 @@ from typing import Callable
 
 import numpy as np
 
-from fowtsim._numerics.jit import cache_root
+from fowtsim._numerics.jit import cache_enabled, cache_root
 from fowtsim.io.tables import atomic_path
 from fowtsim.wind.field import WindField
 from fowtsim.wind.turbulence import GENERATOR_VERSION, TurbulenceSpec, generate_turbulence
@@ -43,7 +43,7 @@ def cache_dir() -> Path:
 
 
 def enabled() -> bool:
-    return os.environ.get("FOWTSIM_WIND_CACHE", "on").strip().lower() not in ("off", "0", "false", "no")
+    return cache_enabled("FOWTSIM_WIND_CACHE")
 
 
 def field_key(spec: TurbulenceSpec, dtype=np.float32) -> str:

@@ -12,14 +12,13 @@ import functools
 import hashlib
 import json
 import logging
-import os
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from fowtsim._numerics.jit import cache_root
+from fowtsim._numerics.jit import cache_enabled, cache_root
 from fowtsim.io.errors import InputFileError, require_file
 from fowtsim.io.tables import atomic_path
 from fowtsim.model.platform import Member
@@ -59,8 +58,7 @@ def _cached_parse(p: Path) -> dict:
     validated and stored there. A file that includes others (``!include``) is not cached:
     its bytes do not say what it contains. ``FOWTSIM_WINDIO_CACHE=off`` turns it off."""
     raw = p.read_bytes()
-    use = (os.environ.get("FOWTSIM_WINDIO_CACHE", "on").strip().lower() not in ("off", "0", "false", "no")
-           and b"!include" not in raw)
+    use = cache_enabled("FOWTSIM_WINDIO_CACHE") and b"!include" not in raw
     stored = None
     if use:
         key = hashlib.sha256(raw + f"|windIO {metadata.version('windIO')}|{PARSE_CACHE_VERSION}".encode()).hexdigest()
