@@ -1,10 +1,11 @@
 """Wall time of the paper's DLC 1.6 sweep (issue 15): Table 4's seven sea states x the
 three strategies of Table 3, one hour each (`examples/sweeps/dlc16_table4.yaml`), on a
 local Dask cluster of two single-threaded workers, from the sweep file to every case's
-NetCDF and the summary. The wind-field cache starts empty (a temporary
-``$FOWTSIM_CACHE_DIR/wind``; the compiled kernels' cache is the user's, as a second run of
+NetCDF and the summary. The wind-field and schedule caches start empty (a temporary
+``$FOWTSIM_CACHE_DIR``; the compiled kernels' cache is the user's, as a second run of
 any sweep finds it), so each of the seven fields is generated once and read by the other
-two strategies. Prints a JSON line last with ``wall_s``, ``cases``, ``simulated_hours``,
+two strategies, and the steady schedule is made by the first worker to need it and read
+from disk by a worker that starts after it is written. Prints a JSON line last with ``wall_s``, ``cases``, ``simulated_hours``,
 ``failed`` (the baseline stalls at some speeds, as the paper's negative damping predicts:
 those runs stop early and count as failed, not as simulated hours).
 
@@ -30,7 +31,7 @@ def main(workers: int = 2, warm_cache: bool = False) -> dict:
 
     scratch = Path(tempfile.mkdtemp(prefix="bench_sweep_"))
     if not warm_cache:
-        # a cold wind cache beside the user's numba cache (the kernels compile once per machine)
+        # cold wind and schedule caches beside the user's numba cache (the kernels compile once per machine)
         numba_cache = cache_root() / "numba"
         os.environ["FOWTSIM_CACHE_DIR"] = str(scratch / "cache")
         (scratch / "cache").mkdir()
