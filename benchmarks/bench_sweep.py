@@ -5,9 +5,10 @@ NetCDF and the summary. The wind-field and schedule caches start empty (a tempor
 ``$FOWTSIM_CACHE_DIR``; the compiled kernels' cache is the user's, as a second run of
 any sweep finds it), so each of the seven fields is generated once and read by the other
 two strategies, and the steady schedule is made by the first worker to need it and read
-from disk by a worker that starts after it is written. Prints a JSON line last with ``wall_s``, ``cases``, ``simulated_hours``,
-``failed`` (the baseline stalls at some speeds, as the paper's negative damping predicts:
-those runs stop early and count as failed, not as simulated hours).
+from disk by a worker that starts after it is written. Prints a JSON line last with
+``wall_s``, ``cases``, ``simulated_hours``, ``failed`` (the baseline stalls at some
+speeds, as the paper's negative damping predicts: those runs stop early and count as
+failed, not as simulated hours).
 
     .venv/bin/python benchmarks/bench_sweep.py [--workers N] [--warm-cache]
 """
