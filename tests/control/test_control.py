@@ -402,3 +402,44 @@ def test_steady_points_kept_on_disk_for_other_processes(monkeypatch, tmp_path):
     _, _, made = new_process()
     assert made > 100
     assert not list((tmp_path / "schedule").glob("*.npz"))
+
+
+def test_near_rated_gain_fit_band_from_the_case(iea15):
+    """control.parameters gain_fit_low / gain_fit_high set the band of the pitch gains'
+    near-rated line: with a low end of 0 the gains are Eqs. (16-17) at every point above
+    rated (made here from the operating points' sensitivities); by default (2..6 m/s
+    above rated) the points below rated + 2 m/s lie on the line fitted to Eqs. (16-17) over
+    the band, and those from rated + 2 m/s on are Eqs. (16-17); a band the wrong way round
+    is an error naming the key."""
+    from fowtsim.cases.control_study import _STEADY_POINTS, _steady_points_key
+    from fowtsim.cases.schema import Control, Rotor
+    from fowtsim.cases.turbine_setup import turbine_schedule
+
+    rotor = Rotor(n_radial=12, n_azimuth=8)
+    unfitted, schedule, _ = turbine_schedule(
+        iea15, Control(strategy="modified", parameters={"gain_fit_low": 0, "gain_fit_high": "6 m/s"}), rotor)
+    fitted, _, _ = turbine_schedule(iea15, Control(strategy="modified"), rotor)
+    points = _STEADY_POINTS[_steady_points_key(iea15, 12, 8, "straight", None)][0]
+    v = np.array([p.wind_speed for p in points])
+    a = np.array([p.dtau_domega for p in points]) / iea15.rotor_inertia
+    b = np.array([p.dtau_dbeta for p in points]) / iea15.rotor_inertia
+    omega, zeta = 0.04, 1.0
+    above = v > schedule.rated_wind_speed + 1e-9
+    kp_eq16 = -(2 * zeta * omega + a[above]) / b[above]
+    ki_eq17 = -omega**2 / b[above]
+    np.testing.assert_allclose(unfitted.pitch_kp[above], kp_eq16, rtol=1e-12)
+    np.testing.assert_allclose(unfitted.pitch_ki[above], ki_eq17, rtol=1e-12)
+
+    rated = schedule.rated_wind_speed
+    band = above & (v >= rated + 2.0) & (v <= rated + 6.0)
+    near = above & (v < rated + 2.0)
+    np.testing.assert_allclose(fitted.pitch_kp[above & ~near], unfitted.pitch_kp[above & ~near], rtol=1e-12)
+    line = np.polyfit(v[band], unfitted.pitch_kp[band], 1)
+    np.testing.assert_allclose(fitted.pitch_kp[near], np.polyval(line, v[near]), rtol=1e-10, atol=1e-12)
+    # near rated Eq. (16) is what the line replaces: far larger just above rated
+    assert unfitted.pitch_kp[near][0] > 1.5 * fitted.pitch_kp[near][0]
+
+    with pytest.raises(ValueError, match=r"gain_fit_low must be >= 0 and below gain_fit_high"):
+        Control(strategy="modified", parameters={"gain_fit_low": 6.0, "gain_fit_high": 2.0})
+    with pytest.raises(ValueError, match=r"parameters.gain_fit_low: expected a number in m/s"):
+        Control(strategy="modified", parameters={"gain_fit_low": "2 deg"})

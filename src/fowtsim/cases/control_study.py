@@ -17,7 +17,7 @@ from fowtsim._numerics.jit import cache_enabled, cache_root, fowtsim_source_hash
 from fowtsim.aero.operating_points import OperatingPoint, OperatingSchedule
 from fowtsim.aero.rotor import BemtState, RotorDisk
 from fowtsim.aero.steady import SteadyRotor
-from fowtsim.control.schedule import CONSTANT_K_BETA, ControlSchedule
+from fowtsim.control.schedule import CONSTANT_K_BETA, DEFAULT_NEAR_RATED_FIT, ControlSchedule
 from fowtsim.io.tables import atomic_path, write_csv
 from fowtsim.model.turbine import Turbine
 
@@ -98,9 +98,12 @@ def _store_points(path: Path, points: tuple, rated: float, state: BemtState, n_s
 def control_schedule(turbine: Turbine, n_radial: int = 50, n_azimuth: int = 36,
                      pitch_tuning=(0.04, 1.0), torque_tuning=(0.08, 1.0),
                      wind_speeds: np.ndarray | None = None,
-                     blade_geometry: str = "straight") -> tuple[ControlSchedule, OperatingSchedule, RotorDisk]:
+                     blade_geometry: str = "straight",
+                     near_rated_fit: tuple[float, float] = DEFAULT_NEAR_RATED_FIT,
+                     ) -> tuple[ControlSchedule, OperatingSchedule, RotorDisk]:
     """The controller schedule of ``turbine`` from its steady BEMT operating points
-    (``blade_geometry``: ``straight`` or ``curved``, :class:`RotorDisk`).
+    (``blade_geometry``: ``straight`` or ``curved``, :class:`RotorDisk`; ``near_rated_fit``:
+    the pitch gains' fit band [m/s above rated], :meth:`ControlSchedule.from_points`).
 
     The default table is every 0.5 m/s from cut-in to cut-out, and every 0.05 m/s over the
     2 m/s above rated, where the gains change fastest (k_beta's transition, Eq. 29).
@@ -137,8 +140,8 @@ def control_schedule(turbine: Turbine, n_radial: int = 50, n_azimuth: int = 36,
             _keep_points(key, tuple(points), schedule.rated_wind_speed, steady.state.copy(), steady.n_solves)
             if stored is not None:
                 _store_points(stored, *_STEADY_POINTS[key])
-    cs = ControlSchedule.from_points(turbine, points, schedule.rated_wind_speed,
-                                     pitch_tuning=pitch_tuning, torque_tuning=torque_tuning)
+    cs = ControlSchedule.from_points(turbine, points, schedule.rated_wind_speed, pitch_tuning=pitch_tuning,
+                                     torque_tuning=torque_tuning, near_rated_fit=tuple(near_rated_fit))
     return cs, schedule, disk
 
 

@@ -56,7 +56,8 @@ def turbine_schedule(turbine, c: Control, rotor: RotorOptions, threads: int = 1)
     disk the time loop runs is solved on (an execution choice: same results)."""
     params = strategy_parameters(c)
     tuning = {} if params is None else dict(pitch_tuning=(params.pitch_omega, params.pitch_zeta),
-                                            torque_tuning=(params.torque_omega, params.torque_zeta))
+                                            torque_tuning=(params.torque_omega, params.torque_zeta),
+                                            near_rated_fit=(params.gain_fit_low, params.gain_fit_high))
     cs, schedule, disk = control_schedule(turbine, rotor.n_radial, rotor.n_azimuth, blade_geometry=rotor.blade,
                                           **tuning)
     disk = disk.with_inflow(DynamicInflow(rotor.inflow, rotor.tau1)).with_airfoil(UnsteadyAirfoil(rotor.unsteady_aero))

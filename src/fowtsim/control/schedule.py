@@ -45,6 +45,7 @@ from fowtsim.model.turbine import Turbine
 
 DEFAULT_PITCH_TUNING = (0.04, 1.0)    # omega_des [rad/s], zeta_des [-] (paper Section 3)
 DEFAULT_TORQUE_TUNING = (0.08, 1.0)
+DEFAULT_NEAR_RATED_FIT = (2.0, 6.0)  # m/s above rated: the pitch gains' line fitted over this band
 CONSTANT_K_BETA = np.deg2rad(3.54)    # rad/(m/s), the paper's constant k_beta (Table 3)
 
 
@@ -83,7 +84,7 @@ class ControlSchedule:
     @staticmethod
     def from_points(turbine: Turbine, points: list, rated_wind_speed: float, *,
                     pitch_tuning=DEFAULT_PITCH_TUNING, torque_tuning=DEFAULT_TORQUE_TUNING,
-                    near_rated_fit: tuple[float, float] = (2.0, 6.0),
+                    near_rated_fit: tuple[float, float] = DEFAULT_NEAR_RATED_FIT,
                     transition: tuple[float, float] = (1.0, 1.0),
                     k_beta_max: float = CONSTANT_K_BETA) -> ControlSchedule:
         """``transition`` = (fit support below rated, width of the polynomial band above

@@ -13,7 +13,7 @@ import numpy as np
 
 from fowtsim.control import controller as kernel
 from fowtsim.control.interface import Command, Controller, Measurements
-from fowtsim.control.schedule import CONSTANT_K_BETA, ControlError, ControlSchedule
+from fowtsim.control.schedule import CONSTANT_K_BETA, DEFAULT_NEAR_RATED_FIT, ControlError, ControlSchedule
 from fowtsim.model.turbine import Turbine
 
 
@@ -26,6 +26,12 @@ class StrategyParameters:
     operating point from the wind signal minus the hub velocity (the paper's choice) or
     from the inflow wind (the conventional controller). Filters are first-order low-pass
     corner frequencies [rad/s].
+
+    ``gain_fit_low``, ``gain_fit_high`` [m/s above rated]: the band over which a straight
+    line is fitted to the pitch gains of Eqs. (16-17) and below which the line replaces them
+    (the paper's "linear fits at near-rated operating point", no band given;
+    :meth:`ControlSchedule.from_points`'s ``near_rated_fit``). A low end of 0 keeps
+    Eqs. (16-17) everywhere above rated.
 
     ``feedback_form`` (with ``k_beta="scheduled"`` and the relative wind): how the hub
     velocity reaches the commands. "schedule" is the paper's literal form: the schedule
@@ -54,6 +60,8 @@ class StrategyParameters:
     hub_velocity_filter: float = 1.0
     max_pitch_rate: float | None = None  # rad/s; None: the turbine's (2 deg/s for the IEA 15 MW)
     feedback_form: str = "schedule"
+    gain_fit_low: float = DEFAULT_NEAR_RATED_FIT[0]   # m/s above rated
+    gain_fit_high: float = DEFAULT_NEAR_RATED_FIT[1]  # m/s above rated
 
     def __post_init__(self) -> None:
         if self.k_beta not in ("none", "constant", "scheduled"):
@@ -69,6 +77,9 @@ class StrategyParameters:
             raise ControlError("feedback_form 'linearised' is the first-order form of the relative-wind "
                                "schedule with k_beta 'scheduled' (the modified strategy); got "
                                f"k_beta {self.k_beta!r}, relative_wind {self.relative_wind}")
+        if not (0.0 <= self.gain_fit_low < self.gain_fit_high):
+            raise ControlError(f"gain_fit_low must be >= 0 and below gain_fit_high (m/s above rated), got "
+                               f"{self.gain_fit_low} and {self.gain_fit_high}")
         if self.max_pitch_rate is not None and not self.max_pitch_rate > 0:
             raise ControlError(f"max_pitch_rate must be positive, got {self.max_pitch_rate}")
 
