@@ -443,3 +443,10 @@ def test_near_rated_gain_fit_band_from_the_case(iea15):
         Control(strategy="modified", parameters={"gain_fit_low": 6.0, "gain_fit_high": 2.0})
     with pytest.raises(ValueError, match=r"parameters.gain_fit_low: expected a number in m/s"):
         Control(strategy="modified", parameters={"gain_fit_low": "2 deg"})
+    # a band with fewer than two points of the schedule cannot make the line: named with the case file
+    from fowtsim.io.errors import InputFileError
+
+    with pytest.raises(InputFileError, match=r"^case.yaml: control: the pitch gains' near-rated fit band, 20 to "
+                                             r"20.2 m/s above rated .* holds 0 point"):
+        turbine_schedule(iea15, Control(strategy="modified", parameters={"gain_fit_low": 20, "gain_fit_high": 20.2}),
+                         rotor, source="case.yaml")

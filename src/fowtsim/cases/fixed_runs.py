@@ -37,7 +37,7 @@ def run_fixed_case(case: FixedTurbineCase, out_dir: str | Path | None = None,
     write ``NAME.nc``, ``NAME_statistics.csv`` and ``NAME.png``."""
     started = time.perf_counter()  # the run's own wall time, set-up included (run_time_s)
     turbine = load_turbine(case.turbine)
-    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor, threads)
+    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor, threads, source)
     wind = build_wind(case.wind, case.duration, case.dt, turbine.rotor.hub_height, source, threads)
     try:
         controller = build_controller(case.control, case.dt, turbine, cs, source)

@@ -45,7 +45,7 @@ def build_floating(case: FloatingTurbineCase, source: Path | None = None,
     platform, mass = build_platform(case, source)
     dt = case.time_step
     waves = build_waves(case, platform.water_depth, dt)
-    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor, threads)
+    cs, schedule, disk = turbine_schedule(turbine, case.control, case.rotor, threads, source)
     wind = build_wind(case.wind, case.duration, dt, turbine.rotor.hub_height, source, threads)
     try:
         model = PlatformModel.build(platform, waves, dt=dt, duration=case.duration, drag_model=case.hydro.drag,

@@ -12,7 +12,7 @@ from fowtsim.aero.unsteady_airfoil import UnsteadyAirfoil
 from fowtsim.cases.schema import Control, Rotor as RotorOptions, Wind, strategy_overrides
 from fowtsim.control.schedule import ControlError
 from fowtsim.control.strategies import PaperController, strategy
-from fowtsim.io.errors import require_file
+from fowtsim.io.errors import InputFileError, require_file
 from fowtsim.io.openfast import check_discon
 from fowtsim.io.turbines import umaine_semi_dir
 from fowtsim.io.turbsim import read_bts
@@ -48,7 +48,7 @@ def strategy_parameters(c: Control):
     return strategy(c.strategy, **strategy_overrides(c.strategy, c.parameters))
 
 
-def turbine_schedule(turbine, c: Control, rotor: RotorOptions, threads: int = 1):
+def turbine_schedule(turbine, c: Control, rotor: RotorOptions, threads: int = 1, source: Path | None = None):
     """(controller schedule, operating schedule, disk) tuned as the strategy asks, for the
     case's rotor options (discretisation, blade geometry, inflow model: the schedule is
     steady, so the inflow and unsteady airfoil models only join the disk the time loop
@@ -58,8 +58,11 @@ def turbine_schedule(turbine, c: Control, rotor: RotorOptions, threads: int = 1)
     tuning = {} if params is None else dict(pitch_tuning=(params.pitch_omega, params.pitch_zeta),
                                             torque_tuning=(params.torque_omega, params.torque_zeta),
                                             near_rated_fit=(params.gain_fit_low, params.gain_fit_high))
-    cs, schedule, disk = control_schedule(turbine, rotor.n_radial, rotor.n_azimuth, blade_geometry=rotor.blade,
-                                          **tuning)
+    try:
+        cs, schedule, disk = control_schedule(turbine, rotor.n_radial, rotor.n_azimuth, blade_geometry=rotor.blade,
+                                              **tuning)
+    except ControlError as exc:  # a tuning the schedule cannot take: named with the case file
+        raise InputFileError(source, f"control: {exc}") from None
     disk = disk.with_inflow(DynamicInflow(rotor.inflow, rotor.tau1)).with_airfoil(UnsteadyAirfoil(rotor.unsteady_aero))
     return cs, schedule, disk.with_threads(threads)
 

@@ -109,8 +109,15 @@ class ControlSchedule:
             ki_b = np.where(above, -w_b**2 / b_beta, 0.0)
         lo, hi = rated_wind_speed + near_rated_fit[0], rated_wind_speed + near_rated_fit[1]
         fit = above & (v >= lo) & (v <= hi)
+        near = above & (v < lo)
+        if near.any() and fit.sum() < 2:
+            # the line would be needed and cannot be made: the gains must not silently stay Eq. (16)'s
+            raise ControlError(
+                f"the pitch gains' near-rated fit band, {near_rated_fit[0]:g} to {near_rated_fit[1]:g} m/s above "
+                f"rated (control.parameters gain_fit_low, gain_fit_high), holds {int(fit.sum())} point(s) of the "
+                f"schedule; at least 2 are needed, within the {v[above].max() - rated_wind_speed:.2f} m/s above "
+                f"rated that the schedule covers")
         if fit.sum() >= 2:
-            near = above & (v < lo)
             for k in (kp_b, ki_b):
                 line = np.polyfit(v[fit], k[fit], 1)
                 k[near] = np.polyval(line, v[near])
