@@ -27,7 +27,13 @@ still matched it wholly) for the Prandtl factor tabulated against |sin phi| / c
 9e-9): the factor moved by up to 9.7e-9 and the hub loads by up to 1e-9 of the largest
 component; the channels moved by at most 9.0e-8 of range (blade-root moments of the fixed
 case; medians 3.1e-9, 1.7e-9 and 9.3e-9 for the three coupled cases); the platform case,
-which has no rotor, is unchanged."""
+which has no rotor, is unchanged.
+
+Recorded 2026-12-21 on an AMD EPYC host with AVX-512 (family 25 model 17; numpy finds
+AVX512F and AVX512_SKX, numba compiles for znver4), the code unchanged (8942db4), because
+no recording matched it: against the AVX2 recording the fixed case moved by up to 6.3e-7
+of range (RootMyc3), the two coupled cases by 1.8e-7 and 4.6e-7, the platform case by
+8.5e-10, the BEMT's iteration counts again deciding where last bits grow."""
 
 from __future__ import annotations
 
