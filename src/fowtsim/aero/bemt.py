@@ -65,8 +65,15 @@ OUT_PHI, OUT_ALPHA, OUT_A, OUT_AP, OUT_W, OUT_CN, OUT_CT, OUT_F, OUT_SIN, OUT_CO
 N_OUT = 12
 
 # columns of the per-station scratch array
-_W_PHI, _W_RES, _W_SLOPE, _W_STATUS, _W_SIN, _W_COS = range(6)
-N_WORK = 6
+# Rows of the warm iteration's scratch (N_WORK, n): one row per quantity, so that the
+# divisions and the square root of the evaluations run over contiguous rows of sectors and
+# the compiler vectorises them (the table look-ups stay in a scalar pass before them).
+# State of the iterate: phi, residual, slope, status (0 iterating, 1 converged, -1 cold),
+# sin, cos; the step and the candidate phi1, sin, cos; the candidate's evaluation; the
+# secant slope through it and the step that would follow it.
+(_W_PHI, _W_RES, _W_SLOPE, _W_STATUS, _W_SIN, _W_COS, _W_STEP, _W_PHI1, _W_SIN1, _W_COS1,
+ _W_ALPHA, _W_CN, _W_CT, _W_F, _W_R1, _W_A, _W_AP, _W_SLOPE1, _W_NEXT) = range(19)
+N_WORK = 19
 _SMALL_STEP = 0.01  # rad: below it the warm steps update sin/cos by _rotate_small
 
 
@@ -424,6 +431,86 @@ def solve_sector_cold(vx, vy, theta, sigma_p, c_tip, c_hub, polars, out):
     return 0.0, n_eval
 
 
+@njit(inline="always")
+def _look_up(work, j, phi, sphi, cphi, theta, c_tip, c_hub, polars):
+    """Sector j's polar and loss factor at phi into the scratch (the scalar part of an
+    evaluation: the table look-ups and their branches)."""
+    alpha, cn, ct = section_coefficients(phi, sphi, cphi, theta, polars)
+    work[_W_ALPHA, j] = alpha
+    work[_W_CN, j] = cn
+    work[_W_CT, j] = ct
+    work[_W_F, j] = _loss_factor(c_tip, c_hub, abs(sphi))
+
+
+@njit(inline="always")
+def _momentum_rows(work, row_phi, row_sin, row_cos, vx, vy, sigma_p):
+    """:func:`_evaluate_sc`'s momentum balance (the axial and tangential inflow not near
+    zero) for every sector at once from the looked-up coefficients: the residual, a and
+    a' into rows R1, A, AP. Branch-free, the same arithmetic as :func:`_evaluate_sc` term
+    by term, so the same values; sectors not being evaluated compute values no one reads."""
+    phi_r, s_r, c_r = work[row_phi], work[row_sin], work[row_cos]
+    cn_r, ct_r, f_r = work[_W_CN], work[_W_CT], work[_W_F]
+    r_r, a_r, ap_r = work[_W_R1], work[_W_A], work[_W_AP]
+    for j in range(vx.shape[0]):
+        sphi, cphi, F, phi = s_r[j], c_r[j], f_r[j], phi_r[j]
+        k = sigma_p * cn_r[j] / (4.0 * F * sphi * sphi)
+        kp = sigma_p * ct_r[j] / (4.0 * F * sphi * cphi)
+        k = -k if phi < 0.0 else k
+        kp = -kp if vx[j] < 0.0 else kp
+        brake = (abs(k + 1.0) < 1e-6) | (abs(kp - 1.0) < 1e-6)
+        ap = kp / (1.0 - kp)
+        inflow = vx[j] / vy[j] * cphi * (1.0 - kp)
+        momentum = k <= 2.0 / 3.0
+        g1 = 2.0 * F * k - (10.0 / 9.0 - F)
+        g2 = 2.0 * F * k - F * (4.0 / 3.0 - F)
+        g3 = 2.0 * F * k - (25.0 / 9.0 - 2.0 * F)
+        root = math.sqrt(1.0 if momentum else g2)
+        a_buhl = 1.0 - 1.0 / (2.0 * root) if abs(g3) < 1e-6 else (g1 - root) / g3
+        a = k / (1.0 + k) if momentum else a_buhl
+        res = sphi * (1.0 + k) - inflow if momentum else sphi / (1.0 - a) - inflow
+        r_r[j] = 1.0 if brake else res
+        a_r[j] = 0.0 if brake else a
+        ap_r[j] = 0.0 if brake else ap
+
+
+@njit(inline="always")
+def _secant_rows(work, n):
+    """The secant slope through the previous iterate and the candidate, and the next
+    step from the candidate, for every sector at once (the two divisions of a secant
+    step, vectorised; the same arithmetic as one sector's, so the same values)."""
+    r_r, f_r, step_r = work[_W_R1], work[_W_RES], work[_W_STEP]
+    slope_r, next_r = work[_W_SLOPE1], work[_W_NEXT]
+    for j in range(n):
+        slope = (r_r[j] - f_r[j]) / step_r[j]
+        slope_r[j] = slope
+        next_r[j] = -r_r[j] / slope
+
+
+@njit(inline="always")
+def _predicted_rows(vx, vy, out, work):
+    """The direction (sin, cos) of the frozen-induction inflow of every sector at once into
+    rows SIN1, COS1, its norm into row STEP (the warm start's square root and divisions,
+    vectorised; the previous induction is copied out of ``out`` into rows A, AP first)."""
+    n = vx.shape[0]
+    a_r, ap_r = work[_W_A], work[_W_AP]
+    for j in range(n):
+        a_r[j] = out[j, OUT_A]
+        ap_r[j] = out[j, OUT_AP]
+    sp_r, cp_r, norm_r = work[_W_SIN1], work[_W_COS1], work[_W_STEP]
+    for j in range(n):
+        ax = vx[j] * (1.0 - a_r[j])
+        ay = vy[j] * (1.0 + ap_r[j])
+        norm = math.sqrt(ax * ax + ay * ay)
+        norm_r[j] = norm
+        sp_r[j] = ax / norm
+        cp_r[j] = ay / norm
+
+
+@njit(inline="always")
+def _near_zero_inflow(vx, vy):
+    return abs(vx) < _SMALL_VELOCITY or abs(vy) < _SMALL_VELOCITY
+
+
 @njit
 def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope_state, warm, out, work):
     """Solve all sectors of one radial station (same r, chord, theta; own inflow).
@@ -447,8 +534,12 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
         Start from ``phi_state`` and the previous ``out`` (a, a') instead of searching.
     out : (n, N_OUT) float
         Previous solution on entry (used when warm), the new one on exit.
-    work : (n, N_WORK) float
-        Scratch space.
+    work : (N_WORK, n) float
+        Scratch space, one row per quantity.
+
+    Each pass of the warm iteration looks up every iterating sector's coefficients, then
+    solves their momentum balances together (:func:`_momentum_rows`), then updates them:
+    the iterates are those of a sector-by-sector secant iteration, value for value.
 
     Returns
     -------
@@ -456,9 +547,12 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
     """
     n = vx.shape[0]
     n_eval = 0
+    status = work[_W_STATUS]
     for j in range(n):
-        work[j, _W_STATUS] = -1.0
+        status[j] = -1.0
     if warm:
+        _predicted_rows(vx, vy, out, work)
+        sp_r, cp_r, norm_r = work[_W_SIN1], work[_W_COS1], work[_W_STEP]
         for j in range(n):
             phi0 = phi_state[j]
             s0 = slope_state[j]
@@ -467,10 +561,9 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
                 continue
             ax = vx[j] * (1.0 - out[j, OUT_A])
             ay = vy[j] * (1.0 + out[j, OUT_AP])
-            norm = math.sqrt(ax * ax + ay * ay)
             s0_, c0_ = out[j, OUT_SIN], out[j, OUT_COS]
-            if norm > 0.0:
-                sp, cp = ax / norm, ay / norm
+            if norm_r[j] > 0.0:
+                sp, cp = sp_r[j], cp_r[j]
                 # the predicted angle atan2(ax, ay) as the previous root plus a small
                 # rotation; sin and cos of the prediction come with it, no trigonometry
                 sd = sp * c0_ - cp * s0_
@@ -481,57 +574,96 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
                     pred = math.atan2(ax, ay)
                 if lo < pred < hi:
                     phi0, s0_, c0_ = pred, sp, cp
-            work[j, _W_PHI] = phi0
-            work[j, _W_SIN] = s0_
-            work[j, _W_COS] = c0_
-            work[j, _W_RES] = _evaluate_sc(phi0, s0_, c0_, vx[j], vy[j], theta, sigma_p, c_tip, c_hub,
-                                           polars)[0]
-            work[j, _W_SLOPE] = s0
-            work[j, _W_STATUS] = 0.0
+            work[_W_PHI, j] = phi0
+            work[_W_SIN, j] = s0_
+            work[_W_COS, j] = c0_
+            work[_W_SLOPE, j] = s0
+            status[j] = 0.0
+            _look_up(work, j, phi0, s0_, c0_, theta, c_tip, c_hub, polars)
+        _momentum_rows(work, _W_PHI, _W_SIN, _W_COS, vx, vy, sigma_p)
+        special = False
+        for j in range(n):
+            special |= _near_zero_inflow(vx[j], vy[j])
+        res_r, r1_r, slope_r, next_r = work[_W_RES], work[_W_R1], work[_W_SLOPE], work[_W_NEXT]
+        for j in range(n):
+            if status[j] != 0.0:
+                continue
+            if special and _near_zero_inflow(vx[j], vy[j]):
+                r1_r[j] = _evaluate_sc(work[_W_PHI, j], work[_W_SIN, j], work[_W_COS, j], vx[j], vy[j],
+                                       theta, sigma_p, c_tip, c_hub, polars)[0]
             n_eval += 1
+        for j in range(n):
+            res_r[j] = r1_r[j]
+            next_r[j] = -r1_r[j] / slope_r[j]
         for _ in range(_MAX_SECANT):
             pending = 0
             for j in range(n):
-                if work[j, _W_STATUS] != 0.0:
+                if status[j] != 0.0:
                     continue
-                phi0 = work[j, _W_PHI]
-                f0 = work[j, _W_RES]
-                step = -f0 / work[j, _W_SLOPE]
+                phi0 = work[_W_PHI, j]
+                step = work[_W_NEXT, j]
                 lo, hi = _quadrant_of(phi0)
                 phi1 = phi0 + step
                 if abs(step) > _MAX_WARM_STEP or phi1 <= lo or phi1 >= hi:
-                    work[j, _W_STATUS] = -1.0
+                    status[j] = -1.0
                     continue
                 if abs(step) <= _SMALL_STEP:
-                    s1, c1 = _rotate_small(work[j, _W_SIN], work[j, _W_COS], step)
+                    s1, c1 = _rotate_small(work[_W_SIN, j], work[_W_COS, j], step)
                 else:
                     s1, c1 = math.sin(phi1), math.cos(phi1)
-                evaluated = _evaluate_sc(phi1, s1, c1, vx[j], vy[j], theta, sigma_p, c_tip, c_hub, polars)
+                work[_W_STEP, j] = step
+                work[_W_PHI1, j] = phi1
+                work[_W_SIN1, j] = s1
+                work[_W_COS1, j] = c1
+                pending += 1
+                _look_up(work, j, phi1, s1, c1, theta, c_tip, c_hub, polars)
+            if pending == 0:
+                break
+            _momentum_rows(work, _W_PHI1, _W_SIN1, _W_COS1, vx, vy, sigma_p)
+            if special:
+                for j in range(n):
+                    if status[j] == 0.0 and _near_zero_inflow(vx[j], vy[j]):
+                        r1_r[j] = _evaluate_sc(work[_W_PHI1, j], work[_W_SIN1, j], work[_W_COS1, j], vx[j],
+                                               vy[j], theta, sigma_p, c_tip, c_hub, polars)[0]
+            _secant_rows(work, n)
+            pending = 0
+            for j in range(n):
+                if status[j] != 0.0:
+                    continue
+                f0 = work[_W_RES, j]
+                step = work[_W_STEP, j]
+                phi1, s1, c1 = work[_W_PHI1, j], work[_W_SIN1, j], work[_W_COS1, j]
+                if special and _near_zero_inflow(vx[j], vy[j]):
+                    evaluated = _evaluate_sc(phi1, s1, c1, vx[j], vy[j], theta, sigma_p, c_tip, c_hub, polars)
+                else:
+                    a, ap = work[_W_A, j], work[_W_AP, j]
+                    evaluated = (r1_r[j], a, ap, work[_W_CN, j], work[_W_CT, j], work[_W_F, j],
+                                 work[_W_ALPHA, j], a * vx[j], ap * vy[j])
                 res = evaluated[0]
                 n_eval += 1
                 if res == f0:
-                    work[j, _W_STATUS] = -1.0
+                    status[j] = -1.0
                     continue
-                slope = (res - f0) / step
+                slope = work[_W_SLOPE1, j]
                 if abs(step) < SECANT_STEP_TOL or abs(res) < RESIDUAL_TOL:
                     if abs(res) > _ACCEPT_RESIDUAL:
-                        work[j, _W_STATUS] = -1.0
+                        status[j] = -1.0
                         continue
                     _store(out[j], phi1, s1, c1, vx[j], vy[j], evaluated)
                     phi_state[j] = phi1
                     slope_state[j] = slope
-                    work[j, _W_STATUS] = 1.0
+                    status[j] = 1.0
                     continue
-                work[j, _W_PHI] = phi1
-                work[j, _W_SIN] = s1
-                work[j, _W_COS] = c1
-                work[j, _W_RES] = res
-                work[j, _W_SLOPE] = slope
+                work[_W_PHI, j] = phi1
+                work[_W_SIN, j] = s1
+                work[_W_COS, j] = c1
+                work[_W_RES, j] = res
+                work[_W_SLOPE, j] = slope
                 pending += 1
             if pending == 0:
                 break
     for j in range(n):
-        if work[j, _W_STATUS] == 1.0:
+        if status[j] == 1.0:
             continue
         slope, ne = solve_sector_cold(vx[j], vy[j], theta, sigma_p, c_tip, c_hub, polars, out[j])
         if out[j, OUT_W] > 0.0:
@@ -554,7 +686,7 @@ def solve_sectors(vx, vy, theta: float, sigma_p: float, c_tip: float, c_hub: flo
     phi_state = np.zeros(n) if phi_state is None else np.array(phi_state, float)
     slope_state = np.zeros(n) if slope_state is None else np.array(slope_state, float)
     out = np.zeros((n, N_OUT)) if previous is None else np.array(previous, float)
-    work = np.zeros((n, N_WORK))
+    work = np.zeros((N_WORK, n))
     n_eval = solve_station(vx, vy, float(theta), float(sigma_p), float(c_tip), float(c_hub),
                            table.station(int(row)), phi_state, slope_state, warm, out, work)
     return out, phi_state, slope_state, n_eval

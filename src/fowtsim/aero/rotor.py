@@ -90,7 +90,7 @@ class BemtMemory(NamedTuple):
     phi: np.ndarray       # (N_r, N_theta) previous inflow angles [rad], updated in place
     slope: np.ndarray     # (N_r, N_theta) residual slopes at those roots
     sectors: np.ndarray   # (N_r, N_theta, N_OUT) per-sector solutions (previous on entry)
-    work: np.ndarray      # (N_r, N_theta, N_WORK + 2) scratch, one slab per station
+    work: np.ndarray      # (N_r, N_WORK + 2, N_theta) scratch, one slab per station
 
 
 
@@ -294,7 +294,7 @@ class BemtState:
     warm: bool = False
     n_evals: int = 0
     sectors: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, bemt.N_OUT)))
-    work: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, bemt.N_WORK + 2)))
+    work: np.ndarray = field(default_factory=lambda: np.zeros((0, bemt.N_WORK + 2, 0)))
 
     def memory(self) -> BemtMemory:
         return BemtMemory(self.phi, self.slope, self.sectors, self.work)
@@ -308,7 +308,8 @@ class BemtState:
     def empty(cls, disk: RotorDisk) -> "BemtState":
         shape = (disk.n_radial, disk.n_azimuth)
         return cls(phi=np.zeros(shape), slope=np.zeros(shape),
-                   sectors=np.zeros(shape + (bemt.N_OUT,)), work=np.zeros(shape + (bemt.N_WORK + 2,)))
+                   sectors=np.zeros(shape + (bemt.N_OUT,)),
+                   work=np.zeros((disk.n_radial, bemt.N_WORK + 2, disk.n_azimuth)))
 
 
 @njit(inline="always")
@@ -344,12 +345,12 @@ def solve_one_station(i, slab, wind, omega, pitch, disk, memory, warm):
     """The BEMT of station i's sectors in scratch slab ``slab``; residual evaluations.
     Stations are independent: each writes only its own rows of the memory and its slab."""
     phi_state, slope_state, sectors, work = memory
-    vx = work[slab, :, bemt.N_WORK]
-    vy = work[slab, :, bemt.N_WORK + 1]
+    vx = work[slab, bemt.N_WORK]
+    vy = work[slab, bemt.N_WORK + 1]
     _station_inflow(i, wind, omega, disk, vx, vy)
     polars = StationPolars(disk.cl, disk.cd, i, disk.alpha0, disk.inv_dalpha)
     return bemt.solve_station(vx, vy, disk.twist[i] + pitch, disk.sigma_p[i], disk.c_tip[i], disk.c_hub[i],
-                              polars, phi_state[i], slope_state[i], warm, sectors[i], work[slab, :, : bemt.N_WORK])
+                              polars, phi_state[i], slope_state[i], warm, sectors[i], work[slab, : bemt.N_WORK])
 
 
 @njit(parallel=True)
@@ -448,8 +449,8 @@ def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
             # the filtered induction of this station, then its loads from it
             filter_station(i, sectors[i], inflow, old, new, h, tau1)
             w_dyn, out = inflow.w, inflow.sectors
-            vx = work[slab, :, bemt.N_WORK]
-            vy = work[slab, :, bemt.N_WORK + 1]
+            vx = work[slab, bemt.N_WORK]
+            vy = work[slab, bemt.N_WORK + 1]
             theta = disk.twist[i] + pitch
             for j in range(n_t):
                 a_sum += sectors[i, j, bemt.OUT_A]
