@@ -507,6 +507,22 @@ def _predicted_rows(vx, vy, out, work):
 
 
 @njit(inline="always")
+def _candidate_rows(work, n):
+    """The secant step's candidate of every sector at once: phi1 = phi + step and its sine
+    and cosine by :func:`_rotate_small` (rows STEP, PHI1, SIN1, COS1; a step too large for
+    the series is given the library's sine and cosine afterwards, sector by sector)."""
+    step_r, next_r, phi_r, phi1_r = work[_W_STEP], work[_W_NEXT], work[_W_PHI], work[_W_PHI1]
+    s_r, c_r, s1_r, c1_r = work[_W_SIN], work[_W_COS], work[_W_SIN1], work[_W_COS1]
+    for j in range(n):
+        step = next_r[j]
+        step_r[j] = step
+        phi1_r[j] = phi_r[j] + step
+        s1, c1 = _rotate_small(s_r[j], c_r[j], step)
+        s1_r[j] = s1
+        c1_r[j] = c1
+
+
+@njit(inline="always")
 def _near_zero_inflow(vx, vy):
     return abs(vx) < _SMALL_VELOCITY or abs(vy) < _SMALL_VELOCITY
 
@@ -597,26 +613,21 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
             next_r[j] = -r1_r[j] / slope_r[j]
         for _ in range(_MAX_SECANT):
             pending = 0
+            _candidate_rows(work, n)
             for j in range(n):
                 if status[j] != 0.0:
                     continue
-                phi0 = work[_W_PHI, j]
-                step = work[_W_NEXT, j]
-                lo, hi = _quadrant_of(phi0)
-                phi1 = phi0 + step
+                step = work[_W_STEP, j]
+                phi1 = work[_W_PHI1, j]
+                lo, hi = _quadrant_of(work[_W_PHI, j])
                 if abs(step) > _MAX_WARM_STEP or phi1 <= lo or phi1 >= hi:
                     status[j] = -1.0
                     continue
-                if abs(step) <= _SMALL_STEP:
-                    s1, c1 = _rotate_small(work[_W_SIN, j], work[_W_COS, j], step)
-                else:
-                    s1, c1 = math.sin(phi1), math.cos(phi1)
-                work[_W_STEP, j] = step
-                work[_W_PHI1, j] = phi1
-                work[_W_SIN1, j] = s1
-                work[_W_COS1, j] = c1
+                if abs(step) > _SMALL_STEP:
+                    work[_W_SIN1, j] = math.sin(phi1)
+                    work[_W_COS1, j] = math.cos(phi1)
                 pending += 1
-                _look_up(work, j, phi1, s1, c1, theta, c_tip, c_hub, polars)
+                _look_up(work, j, phi1, work[_W_SIN1, j], work[_W_COS1, j], theta, c_tip, c_hub, polars)
             if pending == 0:
                 break
             _momentum_rows(work, _W_PHI1, _W_SIN1, _W_COS1, vx, vy, sigma_p)
