@@ -45,6 +45,7 @@ import math
 import numpy as np
 
 from fowtsim._numerics import njit, uniform_lookup_pair
+from fowtsim._numerics.division import divide_by, reciprocal_pair
 
 PHI_TOL = 1e-10
 SECANT_STEP_TOL = 1e-6
@@ -75,6 +76,9 @@ N_OUT = 12
  _W_ALPHA, _W_CN, _W_CT, _W_F, _W_R1, _W_A, _W_AP, _W_SLOPE1, _W_NEXT) = range(19)
 N_WORK = 19
 _SMALL_STEP = 0.01  # rad: below it the warm steps update sin/cos by _rotate_small
+# 1/6, 1/12, 1/20, 1/30, 1/42 each as two doubles (fowtsim._numerics.division)
+(_H6, _L6), (_H12, _L12), (_H20, _L20), (_H30, _L30), (_H42, _L42) = (
+    reciprocal_pair(y) for y in (6.0, 12.0, 20.0, 30.0, 42.0))
 
 
 def station_loss_constants(n_blades: float, r: float, hub_radius: float, tip_radius: float,
@@ -164,10 +168,13 @@ def _evaluate(phi, vx, vy, theta, sigma_p, c_tip, c_hub, polars):
 @njit(inline="always")
 def _rotate_small(s0, c0, d):
     """(sin, cos) of phi + d from those of phi, for |d| <= _SMALL_STEP: Taylor series of
-    sin d and cos d to machine precision (the omitted terms are below 3e-21)."""
+    sin d and cos d to machine precision (the omitted terms are below 3e-21). The series'
+    divisions by 6, 20, 42, 12 and 30 are made without a divide instruction and give the
+    same doubles (:func:`fowtsim._numerics.division.divide_by`; the division by 2 is a
+    product already)."""
     d2 = d * d
-    sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)))
-    cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0))
+    sd = d * (1.0 - divide_by(d2, _H6, _L6) * (1.0 - divide_by(d2, _H20, _L20) * (1.0 - divide_by(d2, _H42, _L42))))
+    cd = 1.0 - d2 / 2.0 * (1.0 - divide_by(d2, _H12, _L12) * (1.0 - divide_by(d2, _H30, _L30)))
     return s0 * cd + c0 * sd, c0 * cd - s0 * sd
 
 
