@@ -11,6 +11,13 @@ def add_force(out, px, py, pz, fx, fy, fz):
     out[0] += fx
     out[1] += fy
     out[2] += fz
-    out[3] += py * fz - pz * fy
-    out[4] += pz * fx - px * fz
-    out[5] += px * fy - py * fx
+    mx, my, mz = moment(px, py, pz, fx, fy, fz)
+    out[3] += mx
+    out[4] += my
+    out[5] += mz
+
+
+@njit(inline="always")
+def moment(px, py, pz, fx, fy, fz):
+    """``p x f``, the moment about the reference point of a force f applied at p."""
+    return py * fz - pz * fy, pz * fx - px * fz, px * fy - py * fx

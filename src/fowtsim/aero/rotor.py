@@ -35,7 +35,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fowtsim._numerics import dispatch_on_first, njit, prange
-from fowtsim._numerics.wrench import add_force
+from fowtsim._numerics.wrench import add_force, moment
 from fowtsim.aero import bemt
 from fowtsim.aero.dynamic_inflow import (MODE_QUASI_STEADY, DynamicInflow, InflowState, begin_step, end_step,
                                          filter_station)
@@ -325,19 +325,59 @@ def _station_inflow(i, wind, omega, disk, vx, vy):
 
 
 @njit(inline="always")
+def _sector_force(i, j, disk, sectors, q_c):
+    """Sector (i, j)'s force (Eqs. 5-6) in the shaft frame; ``q_c`` is the station's
+    0.5 rho c B / N_theta ds."""
+    e_n, e_t = disk.e_n, disk.e_t
+    w = sectors[i, j, bemt.OUT_W]
+    fn = q_c * w * w * sectors[i, j, bemt.OUT_CN]
+    ft = q_c * w * w * sectors[i, j, bemt.OUT_CT]
+    return (fn * e_n[i, j, 0] + ft * e_t[j, 0], fn * e_n[i, j, 1] + ft * e_t[j, 1],
+            fn * e_n[i, j, 2] + ft * e_t[j, 2])
+
+
+@njit(inline="always")
+def _station_dynamic_pressure(i, disk):
+    return 0.5 * disk.rho * disk.chord[i] * (disk.n_blades / disk.e_t.shape[0] * disk.ds[i])
+
+
+@njit(inline="always")
 def _add_station_loads(i, disk, sectors, hub):
     """Add station i's sector loads (Eqs. 5-6) about the apex to ``hub``."""
-    e_n, e_t, position = disk.e_n, disk.e_t, disk.position
-    n_t = e_t.shape[0]
-    q_c = 0.5 * disk.rho * disk.chord[i] * (disk.n_blades / n_t * disk.ds[i])
-    for j in range(n_t):
-        w = sectors[i, j, bemt.OUT_W]
-        fn = q_c * w * w * sectors[i, j, bemt.OUT_CN]
-        ft = q_c * w * w * sectors[i, j, bemt.OUT_CT]
-        fx = fn * e_n[i, j, 0] + ft * e_t[j, 0]
-        fy = fn * e_n[i, j, 1] + ft * e_t[j, 1]
-        fz = fn * e_n[i, j, 2] + ft * e_t[j, 2]
+    position = disk.position
+    q_c = _station_dynamic_pressure(i, disk)
+    for j in range(disk.e_t.shape[0]):
+        fx, fy, fz = _sector_force(i, j, disk, sectors, q_c)
         add_force(hub, position[i, j, 0], position[i, j, 1], position[i, j, 2], fx, fy, fz)
+
+
+@njit(inline="always")
+def station_load_terms(i, disk, sectors, terms):
+    """Station i's sector loads as the terms :func:`_add_station_loads` adds, force and
+    moment about the apex, into ``terms`` (6, N_theta): made beside the station's solve
+    on a threaded step, so that only their sum is left to one thread
+    (:func:`disk_loads_solved` with ``terms_ready``; the same products, added in the
+    same order, so the same sums bit for bit). A threaded step writes them into the first
+    six rows of the station's scratch slab, free once its solve is done."""
+    position = disk.position
+    q_c = _station_dynamic_pressure(i, disk)
+    for j in range(disk.e_t.shape[0]):
+        fx, fy, fz = _sector_force(i, j, disk, sectors, q_c)
+        mx, my, mz = moment(position[i, j, 0], position[i, j, 1], position[i, j, 2], fx, fy, fz)
+        terms[0, j] = fx
+        terms[1, j] = fy
+        terms[2, j] = fz
+        terms[3, j] = mx
+        terms[4, j] = my
+        terms[5, j] = mz
+
+
+@njit(inline="always")
+def _add_station_terms(terms, hub):
+    # sector by sector, as _add_station_loads adds them
+    for j in range(terms.shape[1]):
+        for k in range(6):
+            hub[k] += terms[k, j]
 
 
 @njit(inline="always")
@@ -406,14 +446,17 @@ def disk_loads_kernel(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
     Returns the total number of residual evaluations.
     """
     return disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm, hub,
-                             solve_stations_first(disk, wind, omega, pitch, memory, warm))
+                             solve_stations_first(disk, wind, omega, pitch, memory, warm), False)
 
 
 @njit(inline="always")
-def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm, hub, solved):
+def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm, hub, solved, terms_ready):
     """:func:`disk_loads_kernel` once the stations may have been solved: ``solved`` >= 0
     is the residual evaluations of a solve of every station (each in its own slab of
-    the scratch) done before, -1 solves them here one by one as the loads are summed."""
+    the scratch) done before, -1 solves them here one by one as the loads are summed.
+    ``terms_ready`` (quasi-steady inflow and steady airfoil only): that solve also left
+    each station's load terms in the first six rows of its slab
+    (:func:`station_load_terms`), and only their sum is made here."""
     sectors, work = memory.sectors, memory.work
     n_r = disk.r.shape[0]
     n_t = disk.e_t.shape[0]
@@ -461,7 +504,10 @@ def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
         if unsteady:
             airfoil_station(i, station[i], airfoil, ua_old, ua_new, ua_h, omega, pitch_rate, polars)
             station = airfoil.sectors
-        _add_station_loads(i, disk, station, hub)
+        if terms_ready:
+            _add_station_terms(work[i, :6], hub)
+        else:
+            _add_station_loads(i, disk, station, hub)
     if dynamic:
         end_step(inflow, a_sum / (n_r * n_t), u0_sum / (n_r * n_t))
     if unsteady:

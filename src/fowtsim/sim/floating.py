@@ -34,9 +34,11 @@ import numpy as np
 import xarray as xr
 
 from fowtsim._numerics import cycle_counter, dispatch_on_first, njit, prange
-from fowtsim.aero.dynamic_inflow import inflow_tau1
-from fowtsim.aero.rotor import DiskArrays, ParallelDiskArrays, RotorDisk, disk_loads_solved, solve_one_station
+from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY, inflow_tau1
+from fowtsim.aero.rotor import (DiskArrays, ParallelDiskArrays, RotorDisk, disk_loads_solved, solve_one_station,
+                               station_load_terms)
 from fowtsim.aero.steady import shaft_to_inertial
+from fowtsim.aero.unsteady_airfoil import MODE_STEADY
 from fowtsim.control import controller as ck
 from fowtsim.control.interface import Measurements, as_controller
 from fowtsim.control.strategies import PaperController
@@ -92,9 +94,10 @@ def floating_rotor(t, y, pitch, torque, scale, warm, rotor, gear, rotor_force):
 
 @njit(parallel=True)
 def stations_beside_held_loads(grid, sector_xyz, sector_vel, rot, wind_in, offsets, weights, wind, omega, pitch, disk,
-                               memory, t, step, y_pred, rad, exc, vel_hist, head, held, balance):
+                               memory, t, step, y_pred, rad, exc, vel_hist, head, held, balance, terms):
     """The rotor's stations (their wind, :func:`fowtsim.sim.rotor.station_inflow`, then their
-    warm BEMT) and the hydrodynamic held loads (:func:`hydro_held_loads`, into ``held``) on
+    warm BEMT and, with ``terms``, their load terms, :func:`fowtsim.aero.rotor.station_load_terms`)
+    and the hydrodynamic held loads (:func:`hydro_held_loads`, into ``held``) on
     the disk's threads at once, one share each; returns the residual evaluations. Each
     station writes only its own points, rows and scratch slab and the held loads
     only ``held``: the same numbers whichever thread computes them. The first share is the
@@ -120,6 +123,8 @@ def stations_beside_held_loads(grid, sector_xyz, sector_vel, rot, wind_in, offse
         for i in range(lo, hi):
             station_inflow(i, t, grid, sector_xyz, sector_vel, rot, wind_in, offsets, weights, wind)
             n_eval += solve_one_station(i, i, wind, omega, pitch, disk, memory, True)
+            if terms:
+                station_load_terms(i, disk, memory.sectors, memory.work[i, :6])
         balance[1 + packet] = cycle_counter() - start
     rebalance(balance, n_r, packets)
     return n_eval
@@ -167,13 +172,16 @@ def _rotor_beside_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor,
     omega = y_pred[OMEGA]
     rotor_pose(y_pred[:6], y_pred[6:12], rotor.geometry, kin)
     sample = work.sector_sample
+    # the quasi-steady rotor's loads are its BEMT's own: their terms are made beside each
+    # station's solve (with dynamic inflow or the unsteady airfoil they come after it)
+    terms = rotor.inflow.mode == MODE_QUASI_STEADY and rotor.airfoil.mode == MODE_STEADY
     solved = stations_beside_held_loads(rotor.wind, kin.sector_xyz, kin.sector_vel, kin.rot, work.wind_in,
                                         sample.offsets, sample.weights, work.wind_shaft, omega, pitch, disk,
                                         rotor.memory, t, step, y_pred, platform.radiation, platform.excitation,
-                                        state.vel_hist, state.counters[1], held, work.balance)
+                                        state.vel_hist, state.counters[1], held, work.balance, terms)
     hh, ra = hub_wind_and_disk_average(t, rotor)
     disk_loads_solved(t, work.wind_shaft, omega, pitch, disk, rotor.memory, rotor.inflow, rotor.airfoil, True,
-                      work.hub, solved)
+                      work.hub, solved, terms)
     rotor_after_loads(t, omega, True, rotor)
     rotor_platform_loads(work.hub, gear * torque, kin.rot, kin.hub_xyz, y_pred[:6], scale, rotor_force)
     return hh, ra, kin.hub_vel[0]
