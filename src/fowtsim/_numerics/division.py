@@ -1,9 +1,8 @@
 """Division by a constant known in advance, correctly rounded, without a divide instruction.
 
-A division costs the processor far more than a product (on a Zen 4 core a packed 512-bit
-``vdivpd`` occupies the divider for about ten cycles, a product or a fused multiply-add one),
-and the compiler may not replace ``x / 6.0`` by ``x * (1 / 6.0)``: the rounded reciprocal
-gives a different last bit for some x. Brisebarre, Muller and Raina ("Accelerating
+A division costs the processor several times a product (the divider is not pipelined as
+the multipliers are), and the compiler may not replace ``x / 6.0`` by ``x * (1 / 6.0)``: the
+rounded reciprocal gives a different last bit for some x. Brisebarre, Muller and Raina ("Accelerating
 correctly rounded floating-point division when the divisor is known in advance", IEEE
 Trans. Computers 53(8), 2004) show that with the reciprocal split in two doubles,
 ``z_h = RN(1/y)`` and ``z_l = RN(1/y - z_h)``, one product and one fused multiply-add,
