@@ -12,7 +12,7 @@ import numpy as np
 
 from fowtsim.errors import FowtsimError
 from fowtsim.model.choices import (DOF_NAMES, DRAG_MODELS, MASS_PRESETS, MAX_MEAN_WIND_SPEED, MOORING_MODELS,
-                                   TURBULENCE_CLASSES)
+                                   TURBULENCE_CLASSES, TURBULENCE_PERIODS)
 from fowtsim.io.turbines import DEFAULT_TURBINE, MissingDependencyError
 
 # an error fowtsim raises on purpose is the user's to read; anything else is a bug and shows its traceback
@@ -355,9 +355,11 @@ def _print_statistics(name: str, result) -> None:
               help="Turbine whose rotor defines RAwind (Eq. 33).")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
               default=Path("results/wind"), show_default=True, help="Output folder.")
+@click.option("--period", type=click.Choice(list(TURBULENCE_PERIODS)), default="smooth", show_default=True,
+              help="The field's period: the duration rounded up to a fast FFT length, or exactly duration / dt.")
 @click.option("--no-plots", is_flag=True, help="Write the field and series only.")
 def wind(mean_speed, turbulence_intensity, turbulence_class, duration, dt, seed, shear_exponent,
-         hub_height, width, n_points, turbine_name, out_dir, no_plots) -> None:
+         hub_height, width, n_points, turbine_name, out_dir, period, no_plots) -> None:
     """IEC Kaimal turbulent wind: .bts and NetCDF field, HHwind/RAwind series, spectra."""
     from fowtsim.cases.wind_study import wind_study
     from fowtsim.io.turbines import load_turbine
@@ -367,7 +369,7 @@ def wind(mean_speed, turbulence_intensity, turbulence_class, duration, dt, seed,
         spec = TurbulenceSpec(mean_speed=mean_speed, duration=duration, dt=dt, seed=seed,
                               turbulence_class=turbulence_class, turbulence_intensity=turbulence_intensity,
                               hub_height=hub_height, width=width, height=width, n_y=n_points, n_z=n_points,
-                              shear_exponent=shear_exponent)
+                              shear_exponent=shear_exponent, period=period)
         rotor = load_turbine(turbine_name).rotor
     except _USER_ERRORS as exc:
         _fail(exc)

@@ -148,6 +148,9 @@ def test_fixed_turbine_cases_run_and_summarise(tmp_path):
      "control.strategy"),
     ({"kind": "fixed-turbine", "wind": {"kind": "steady", "mean": 10}, "control": {"strategy": "python"}},
      "control.python"),
+    ({"kind": "fixed-turbine", "wind": {"kind": "turbulent", "mean": 10, "period": "prime"}}, "wind.period"),
+    ({"kind": "fixed-turbine", "wind": {"kind": "steady", "mean": 10, "period": "exact"}},
+     "wind.period applies to turbulent wind, not to wind.kind = steady"),
     ({"kind": "rocket"}, "kind"),
 ])
 def test_bad_fixed_cases_name_the_key(data, message):

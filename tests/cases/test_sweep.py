@@ -129,3 +129,24 @@ def test_local_workers_keep_the_memory_they_free(monkeypatch):
     assert kept["OPENBLAS_NUM_THREADS"] == dasks["OPENBLAS_NUM_THREADS"] == 1
     monkeypatch.setenv("FOWTSIM_WORKER_MEMORY", "return")
     assert _worker_environ() == dasks
+
+
+def test_turbulence_stored_before_the_smooth_period_is_not_taken_for_todays(tmp_path):
+    """A turbulent case stored without ``wind.period`` was made with generator version 1's
+    exact period: today's default (smooth) is another field, so a resumed sweep refuses it,
+    and the same case with ``period: exact`` takes it."""
+    import json
+
+    from fowtsim.cases.schema import parse_case
+    from fowtsim.cases.sweep import SweepCase, check_same_case
+
+    data = {"kind": "floating-turbine", "name": "gusty", "duration": 20.0, "dt": 0.2,
+            "wind": {"kind": "turbulent", "mean": 12.0}}
+    stored = json.loads(parse_case(data).model_dump_json())
+    del stored["wind"]["period"]  # as a case was written before the key existed
+    (tmp_path / "gusty_failed.json").write_text(json.dumps({"case_json": json.dumps(stored)}))
+    with pytest.raises(InputFileError, match="under the name gusty: wind.period is 'exact' there and "
+                                             "'smooth' in this sweep"):
+        check_same_case(tmp_path, SweepCase("gusty", {}, parse_case(data)))
+    exact = {**data, "wind": {**data["wind"], "period": "exact"}}
+    check_same_case(tmp_path, SweepCase("gusty", {}, parse_case(exact)))

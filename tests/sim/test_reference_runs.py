@@ -33,7 +33,13 @@ Recorded 2026-12-21 on an AMD EPYC host with AVX-512 (family 25 model 17; numpy 
 AVX512F and AVX512_SKX, numba compiles for znver4), the code unchanged (8942db4), because
 no recording matched it: against the AVX2 recording the fixed case moved by up to 6.3e-7
 of range (RootMyc3), the two coupled cases by 1.8e-7 and 4.6e-7, the platform case by
-8.5e-10, the BEMT's iteration counts again deciding where last bits grow."""
+8.5e-10, the BEMT's iteration counts again deciding where last bits grow.
+
+The turbulent case runs with ``wind.period: exact`` since 2026-12-21 (the turbulence
+generator's version 2 rounds the period up to a fast FFT length by default, another
+realization): this guards the coupling, not the generator, and the exact period keeps
+the field both recordings were made with, where the AVX2 host that made one is not here to
+record a new field. The smooth period is tested in ``tests/wind/test_turbulence.py``."""
 
 from __future__ import annotations
 
@@ -64,6 +70,8 @@ def _run(case_file: str):
     data = yaml.safe_load(path.read_text())
     data["duration"] = "150 s"
     data.setdefault("output", {})["plots"] = False
+    if data.get("wind", {}).get("kind") == "turbulent":
+        data["wind"]["period"] = "exact"  # the field the recordings were made with (module docstring)
     return simulate(parse_case(data, path), None, path).dataset
 
 

@@ -93,6 +93,7 @@ def test_rotor_average_fluctuates_less_than_the_hub_point():
     (dict(duration=0.0), "duration"),
     (dict(hub_height=100.0, height=260.0), "below the ground"),
     (dict(scaling="exact"), "scaling"),
+    (dict(period="prime"), "period must be one of smooth, exact, got 'prime'"),
 ])
 def test_bad_turbulence_input(kw, message):
     with pytest.raises(WindFieldError, match=message):
@@ -143,10 +144,49 @@ def test_threads_make_the_same_field_bit_for_bit():
         generate_turbulence(spec, threads=0)
 
 
-def test_hub_between_grid_points_has_exactly_the_target_intensity():
+def _five_smooth(n: int) -> bool:
+    for p in (2, 3, 5):
+        while n % p == 0:
+            n //= p
+    return n == 1
+
+
+def test_the_smooth_period_is_the_next_even_length_whose_half_is_five_smooth():
+    """TurbSim's rule (the NWTC library's PSF, primes up to 5 here), checked by counting up
+    from duration / dt; "exact" is generator version 1's duration / dt made even."""
+    for duration in (300.0, 300.7, 1200.0655, 3600.0655, 3600.05, 61.3):
+        dt = 0.0655 if str(duration).endswith("0655") else (0.05 if duration == 3600.05 else 0.1)
+        nt = int(round(duration / dt))
+        expected = next(n for n in range(nt + nt % 2, 4 * nt, 2) if _five_smooth(n // 2))
+        assert _spec(duration=duration, dt=dt).n_steps == expected
+        assert _spec(duration=duration, dt=dt, period="exact").n_steps == nt + nt % 2
+    # the paper's hour at dt = Tp / 200 = 0.0655 s: 54 964 = 4 x 7 x 13 x 151 steps made 55 296 = 2^11 x 27
+    assert (_spec(duration=3600.0655, dt=0.0655).n_steps, _spec(duration=3600.0655, dt=0.0655,
+                                                                 period="exact").n_steps) == (55296, 54964)
+
+
+def test_an_exact_period_makes_generator_version_1s_field():
+    """``period="exact"`` keeps the fields made before the smooth period: the hub-adjacent
+    point of a 300.7 s field (3008 steps) at three times, as generator version 1 made them
+    (fowtsim 20d3a5f, to float32 rounding; the smooth field of 3072 steps is another
+    realization)."""
+    field = generate_turbulence(_spec(n_y=4, n_z=4, duration=300.7, seed=5, period="exact"))
+    assert field.u.shape == (3008, 4, 4, 3)
+    version_1 = [[16.901363372802734, 0.8245177865028381, 1.754285216331482],
+                 [13.140889167785645, 2.335031032562256, -1.0062146186828613],
+                 [16.600215911865234, 0.10237918049097061, 0.31795692443847656]]
+    np.testing.assert_allclose(field.u[[0, 1000, 3007], 2, 1, :], version_1, rtol=1e-6)
+    smooth = generate_turbulence(_spec(n_y=4, n_z=4, duration=300.7, seed=5))
+    assert smooth.u.shape == (3072, 4, 4, 3)
+    assert not np.allclose(smooth.u[[0, 1000, 3007], 2, 1, :], version_1, rtol=1e-3)
+
+
+@pytest.mark.parametrize("duration", [300.0, 300.7])
+def test_hub_between_grid_points_has_exactly_the_target_intensity(duration):
     """TurbSim's ScaleIEC = 1: the bilinear hub series between four grid points carries
-    the target sigma exactly (to the float32 of the stored field)."""
-    spec = _spec(n_y=4, n_z=4, duration=300.0, seed=5)
+    the target sigma exactly (to the float32 of the stored field), over the whole period,
+    also when the period is rounded up (300.7 s at 0.1 s: 3072 steps)."""
+    spec = _spec(n_y=4, n_z=4, duration=duration, seed=5)
     field = generate_turbulence(spec)
     assert not np.any(np.isclose(field.y, 0.0)) and not np.any(np.isclose(field.z, spec.hub_height))
     z0 = int(np.searchsorted(field.z, spec.hub_height)) - 1

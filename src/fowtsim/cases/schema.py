@@ -32,7 +32,7 @@ from fowtsim.cases.units import Angle, Force, Length, Moment, Speed, Time
 from fowtsim.io.errors import InputFileError, require_file
 from fowtsim.model.choices import (BLADE_GEOMETRIES, CONTROL_STRATEGIES, DRAG_MODELS, HYDRO_DATABASES, INFLOW_MODELS,
                                    MASS_PRESETS, MAX_MEAN_WIND_SPEED, MOORING_MODELS, TURBULENCE_CLASSES,
-                                   UNSTEADY_AERO_MODELS, WAVE_KINDS, WIND_KINDS, WIND_SIGNALS)
+                                   TURBULENCE_PERIODS, UNSTEADY_AERO_MODELS, WAVE_KINDS, WIND_KINDS, WIND_SIGNALS)
 
 
 # the coarsest step of a case with waves: 20 per wave period (regular) or peak period
@@ -210,6 +210,10 @@ class Wind(_Strict):
                                                             description="IEC NTM turbulence class")
     shear: float = Field(0.14, ge=-1.0, le=1.0, description="power-law shear exponent")
     seed: int = Field(1, ge=0, description="random seed of the turbulence (numpy takes 0 and up)")
+    period: Literal[TURBULENCE_PERIODS] = Field(
+        "smooth", description="the turbulence's period: the case's duration rounded up to a fast FFT length "
+                              "(smooth, as TurbSim) or exactly duration / dt (exact, the fields of fowtsim's "
+                              "generator version 1)")
     file: str | None = Field(None, description="TurbSim .bts file for kind = bts")
 
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True, allow_inf_nan=False)
@@ -225,6 +229,8 @@ class Wind(_Strict):
             raise ValueError("wind.file is required for wind.kind = bts")
         if self.kind == "steady" and self.ti is not None:
             raise ValueError("wind.ti does not apply to steady wind")
+        if self.kind != "turbulent" and self.period != "smooth":
+            raise ValueError(f"wind.period applies to turbulent wind, not to wind.kind = {self.kind}")
         return self
 
 

@@ -235,16 +235,27 @@ def _first_difference(a: Any, b: Any, path: str = "") -> tuple[str, Any, Any] | 
     return None if a == b else (path, a, b)
 
 
+def _as_run_then(case: Any) -> Any:
+    """A stored case with the keys added since whose default is not what the old run did,
+    set to what it did: turbulence stored without ``wind.period`` was made with the exact
+    period (the turbulence generator's version 1; the default is now the smooth one)."""
+    wind = case.get("wind") if isinstance(case, dict) else None
+    if isinstance(wind, dict) and wind.get("kind") == "turbulent" and "period" not in wind:
+        return {**case, "wind": {**wind, "period": "exact"}}
+    return case
+
+
 def _stored_difference(out: Path, c: SweepCase) -> tuple[str, Any, Any] | None:
     """The first setting in which the case stored under ``c.name`` differs from ``c``
     (None: the same case, or nothing stored). The stored case is read through today's
     schema first, so a key added since with its default (which reproduces what the old
-    run did without it) is no difference; a stored case today's schema refuses is
+    run did without it) is no difference, and one whose default does not is set to what
+    the old run did (:func:`_as_run_then`); a stored case today's schema refuses is
     compared as it was written."""
     stored = _stored_case(out, c.name)
     if stored is None:
         return None
-    have = json.loads(stored)
+    have = _as_run_then(json.loads(stored))
     try:
         have = json.loads(parse_case(have).model_dump_json())
     except (InputFileError, ValidationError, ValueError, TypeError):

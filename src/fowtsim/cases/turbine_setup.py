@@ -31,7 +31,7 @@ def build_wind(w: Wind, duration: float, dt: float, hub_height: float, source: P
         return cached_turbulence(TurbulenceSpec(
             mean_speed=w.mean, duration=duration + dt, dt=dt, seed=w.seed,
             turbulence_class=w.turbulence_class, turbulence_intensity=w.ti, hub_height=hub_height,
-            shear_exponent=w.shear), threads=threads)
+            shear_exponent=w.shear, period=w.period), threads=threads)
     path = Path(w.file)
     if not path.is_absolute() and source is not None:
         path = Path(source).parent / path

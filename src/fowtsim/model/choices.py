@@ -19,6 +19,8 @@ HYDRO_DATABASES = ("wamit", "capytaine")
 MASS_PRESETS = ("deck", "paper-table1")
 # wind: uniform or sheared steady, IEC Kaimal turbulence, a TurbSim .bts file (fowtsim.wind)
 WIND_KINDS = ("steady", "turbulent", "bts")
+# the turbulence's period: rounded up to a fast FFT length (as TurbSim), or duration / dt exactly (generator 1)
+TURBULENCE_PERIODS = ("smooth", "exact")
 # IEC 61400-1 NTM reference turbulence intensity I_ref per class
 TURBULENCE_CLASSES = {"A+": 0.18, "A": 0.16, "B": 0.14, "C": 0.12}
 # the controller's wind signal: hub-height (HHwind) or rotor-disk averaged (RAwind, Eq. 33)

@@ -40,18 +40,20 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
+from scipy.fft import next_fast_len
 from threadpoolctl import threadpool_limits
 
 from fowtsim._numerics import njit
 from fowtsim._numerics.lapack import cholesky_upper_in_place
-from fowtsim.model.choices import TURBULENCE_CLASSES
+from fowtsim.model.choices import TURBULENCE_CLASSES, TURBULENCE_PERIODS
 from fowtsim.wind.field import WindField, WindFieldError
 
 log = logging.getLogger(__name__)
 
 # Bump when a change of this module changes the fields it generates: cached fields of the
 # older generator are then never reused (fowtsim.cases.wind_cache).
-GENERATOR_VERSION = 1
+# 2: the period rounded up to a 5-smooth number of steps (``TurbulenceSpec.period``)
+GENERATOR_VERSION = 2
 
 
 
@@ -91,6 +93,13 @@ class TurbulenceSpec:
     standard deviation (TurbSim's ScaleIEC = 1); ``"none"`` leaves the realisation as
     drawn (its hub variance then scatters around the target from seed to seed: with
     coherent points the random phases mix, e.g. +-10 % in sigma for 600 s).
+
+    ``period``: the field repeats after :attr:`n_steps` steps. "smooth" (the default)
+    rounds duration / dt up to the next even number whose half has no prime factor above 5,
+    a length the inverse FFT does fast (TurbSim rounds its step count up to small primes
+    likewise, the NWTC library's ``PSF``): the hour at dt = Tp / 200 becomes 55 296 steps
+    (+0.6 %) instead of 54 964 = 4 x 7 x 13 x 151, whose transforms took five times as long.
+    "exact" keeps duration / dt made even, the fields of generator version 1.
     """
 
     mean_speed: float
@@ -107,6 +116,7 @@ class TurbulenceSpec:
     shear_exponent: float = 0.14
     kappa_tolerance: float = 0.005
     scaling: str = "hub"
+    period: str = "smooth"
 
     def __post_init__(self) -> None:
         if not self.mean_speed > 0:
@@ -121,6 +131,8 @@ class TurbulenceSpec:
                                  "with several steps")
         if self.scaling not in ("hub", "none"):
             raise WindFieldError(f"scaling must be 'hub' or 'none', got {self.scaling!r}")
+        if self.period not in TURBULENCE_PERIODS:
+            raise WindFieldError(f"period must be one of {', '.join(TURBULENCE_PERIODS)}, got {self.period!r}")
         if self.n_y < 1 or self.n_z < 1:
             raise WindFieldError("the grid needs at least one point in y and z")
         if self.hub_height - 0.5 * self.height <= 0:
@@ -135,9 +147,12 @@ class TurbulenceSpec:
 
     @property
     def n_steps(self) -> int:
-        """Time steps of the (periodic) field: duration / dt, rounded up to an even number."""
+        """Time steps of the (periodic) field: duration / dt made even ("exact"), or the
+        next even number at least as large whose half is 5-smooth ("smooth")."""
         nt = int(round(self.duration / self.dt))
-        return nt + nt % 2
+        if self.period == "exact":
+            return nt + nt % 2
+        return 2 * next_fast_len((nt + 1) // 2, real=True)
 
     @property
     def coherence_scale(self) -> float:
