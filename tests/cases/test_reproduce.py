@@ -115,10 +115,11 @@ def test_a_case_whose_settings_changed_runs_again(quick_report, tmp_path):
             stored["rotor"]["unsteady_aero"] = unsteady_aero
         ds.attrs["case_json"] = json.dumps(stored)
         ds.to_netcdf(nc)
-        assert discard_if_changed(folder, case) is not kept
+        assert (discard_if_changed(folder, case) is None) is kept
     shutil.copytree(source / "cases" / "quick" / "table5", folder, dirs_exist_ok=True)
+    stored_duration = case.case.duration
     case.case = case.case.model_copy(update={"duration": 450.0})
-    assert discard_if_changed(folder, case)
+    assert discard_if_changed(folder, case) == ("duration", 450.0, stored_duration)
     assert not list(folder.glob(f"{case.name}.*")) and not (folder / f"{case.name}_statistics.csv").exists()
 
 

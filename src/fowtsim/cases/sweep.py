@@ -278,15 +278,17 @@ def check_same_case(out: Path, c: SweepCase) -> None:
 RESULT_SUFFIXES = (".nc", "_statistics.csv", "_failed.json", "_failed.nc", ".png")
 
 
-def discard_if_changed(out: Path, c: SweepCase) -> bool:
+def discard_if_changed(out: Path, c: SweepCase) -> tuple[str, Any, Any] | None:
     """Delete the results stored under ``c.name`` if they are of a different case (for a
     folder whose runs one program owns and defines, as ``fowtsim reproduce`` does: a case
-    it now defines otherwise runs again instead of being refused). True if deleted."""
-    if _stored_difference(out, c) is None:
-        return False
+    it now defines otherwise runs again instead of being refused). Returns the first setting
+    that differs, (key, value now, value stored), if they were deleted, else None."""
+    found = _stored_difference(out, c)
+    if found is None:
+        return None
     for suffix in RESULT_SUFFIXES:
         (out / f"{c.name}{suffix}").unlink(missing_ok=True)
-    return True
+    return found
 
 
 def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:

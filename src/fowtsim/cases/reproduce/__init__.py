@@ -120,9 +120,15 @@ def run_study(study: Study, ctx: Context) -> StudyReport:
     groups = study.groups(ctx)
     for group, cases in groups.items():
         folder = ctx.group_dir(group)
-        changed = [c.name for c in cases if discard_if_changed(folder, c)]
-        if changed:
-            report.notes.append(f"run again, their settings changed since they ran: {', '.join(changed)}")
+        changed: dict[tuple[str, str, str], list[str]] = {}
+        for c in cases:
+            found = discard_if_changed(folder, c)
+            if found is not None:
+                key, now, then = found
+                changed.setdefault((key, repr(then), repr(now)), []).append(c.name)
+        for (key, then, now), names in changed.items():
+            report.notes.append(f"run again, {len(names)} case(s) whose settings changed since they ran "
+                                f"(first difference: {key} {then} then, {now} now): {', '.join(names)}")
         report_progress = ctx.progress
         progress = (None if report_progress is None else
                     lambda done, total, g=group: report_progress(f"{study.name}: {g}", done, total))
