@@ -212,8 +212,8 @@ class Wind(_Strict):
     seed: int = Field(1, ge=0, description="random seed of the turbulence (numpy takes 0 and up)")
     period: Literal[TURBULENCE_PERIODS] = Field(
         "smooth", description="the turbulence's period: the case's duration rounded up to a fast FFT length "
-                              "(smooth, as TurbSim) or exactly duration / dt (exact, the fields of fowtsim's "
-                              "generator version 1)")
+                              "(smooth, as TurbSim) or exactly duration / dt (exact, the realization of fowtsim's "
+                              "turbulence generator version 1)")
     file: str | None = Field(None, description="TurbSim .bts file for kind = bts")
 
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True, allow_inf_nan=False)

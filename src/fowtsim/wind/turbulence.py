@@ -27,13 +27,15 @@ done one z row of points at a time into small reused buffers before the float32 
 stored three rows at a time (neighbours in the field's memory). The coherence matrix of a
 band is exp(-kappa r) of the grid's few distinct separations, gathered. The numbers are
 those of the whole-array form, bit for bit (the same draws in the same order, the same
-cos/sin, exp, products and FFT per point).
+cos/sin, exp, products and FFT per point). The phasors' sine and cosine are
+:func:`fowtsim._numerics.trig.sincos`, which the compiler vectorises (within about an
+ulp of the C library's: in a 600 s field at 0.05 s, one float32 value in 16 million
+differs from the library's field, by one ulp; the rows' phasors took half the time).
 """
 
 from __future__ import annotations
 
 import logging
-import math
 import threading
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -45,6 +47,7 @@ from threadpoolctl import threadpool_limits
 
 from fowtsim._numerics import njit
 from fowtsim._numerics.lapack import cholesky_upper_in_place
+from fowtsim._numerics.trig import sincos
 from fowtsim.model.choices import TURBULENCE_CLASSES, TURBULENCE_PERIODS
 from fowtsim.wind.field import WindField, WindFieldError
 
@@ -52,8 +55,9 @@ log = logging.getLogger(__name__)
 
 # Bump when a change of this module changes the fields it generates: cached fields of the
 # older generator are then never reused (fowtsim.cases.wind_cache).
-# 2: the period rounded up to a 5-smooth number of steps (``TurbulenceSpec.period``)
-GENERATOR_VERSION = 2
+# 2: the period rounded up to a 5-smooth number of steps (``TurbulenceSpec.period``);
+# 3: the phasors' sine and cosine by fowtsim._numerics.trig.sincos (within an ulp of libm's)
+GENERATOR_VERSION = 3
 
 
 
@@ -99,7 +103,9 @@ class TurbulenceSpec:
     a length the inverse FFT does fast (TurbSim rounds its step count up to small primes
     likewise, the NWTC library's ``PSF``): the hour at dt = Tp / 200 becomes 55 296 steps
     (+0.6 %) instead of 54 964 = 4 x 7 x 13 x 151, whose transforms took five times as long.
-    "exact" keeps duration / dt made even, the fields of generator version 1.
+    "exact" keeps duration / dt made even: generator version 1's realization (the same to
+    float32 rounding but for about one value in 16 million, one ulp away: the phasors'
+    sine and cosine are computed differently since version 3).
     """
 
     mean_speed: float
@@ -223,9 +229,7 @@ def _unit_phasors(u, lo, hi, cos_out, sin_out):
     """cos and sin of theta = 2 pi u for the frequency rows lo..hi-1 of the draws."""
     for m in range(lo, hi):
         for p in range(u.shape[1]):
-            theta = _TWO_PI * u[m, p]
-            cos_out[m - lo, p] = math.cos(theta)
-            sin_out[m - lo, p] = math.sin(theta)
+            sin_out[m - lo, p], cos_out[m - lo, p] = sincos(_TWO_PI * u[m, p])
 
 
 @njit(nogil=True)
@@ -247,9 +251,9 @@ def _spectrum_of_row(u, amplitude, first, coherent, p0, spectrum):
         m1 = min(m0 + block, n_freq)
         for j in range(ny):
             for m in range(m0, m1):
-                theta = _TWO_PI * u[m, p0 + j]
+                s, c = sincos(_TWO_PI * u[m, p0 + j])
                 a = amplitude[m]
-                spectrum[j, m + 1] = complex(math.cos(theta) * a, math.sin(theta) * a)
+                spectrum[j, m + 1] = complex(c * a, s * a)
 
 
 @njit(nogil=True)
