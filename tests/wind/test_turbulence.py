@@ -132,6 +132,22 @@ def test_wind_command_writes_field_series_and_figures(tmp_path):
     assert bad.exit_code == 2 and "turbulence intensity" in bad.output
 
 
+@pytest.mark.parametrize("period, steps", [("smooth", 640), ("exact", 604)])
+def test_wind_command_period_option(tmp_path, period, steps):
+    """``fowtsim wind --period``: 60.3 s at 0.1 s is 603 steps, made 640 (2 x 320, 5-smooth
+    half) or 604."""
+    from click.testing import CliRunner
+
+    from fowtsim.cli import main
+    from fowtsim.io.turbsim import read_bts
+
+    out = tmp_path / period
+    result = CliRunner().invoke(main, ["wind", "--mean", "12", "--duration", "60.3", "--dt", "0.1", "--points", "5",
+                                       "--period", period, "--no-plots", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert read_bts(out / "wind.bts").u.shape == (steps, 5, 5, 3)
+
+
 def test_threads_make_the_same_field_bit_for_bit():
     """The rows of points on two threads: the same numbers (the same draws, phasors and
     FFT per point); a hub between grid rows (its scale needs two rows before any is
