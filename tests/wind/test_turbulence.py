@@ -170,8 +170,8 @@ def _five_smooth(n: int) -> bool:
 def test_the_smooth_period_is_the_next_even_length_whose_half_is_five_smooth():
     """TurbSim's rule (the NWTC library's PSF, primes up to 5 here), checked by counting up
     from duration / dt; "exact" is generator version 1's duration / dt made even."""
-    for duration in (300.0, 300.7, 1200.0655, 3600.0655, 3600.05, 61.3):
-        dt = 0.0655 if str(duration).endswith("0655") else (0.05 if duration == 3600.05 else 0.1)
+    for duration, dt in ((300.0, 0.1), (300.7, 0.1), (61.3, 0.1), (1200.0655, 0.0655), (3600.0655, 0.0655),
+                         (3600.05, 0.05)):
         nt = int(round(duration / dt))
         expected = next(n for n in range(nt + nt % 2, 4 * nt, 2) if _five_smooth(n // 2))
         assert _spec(duration=duration, dt=dt).n_steps == expected
