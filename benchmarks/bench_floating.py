@@ -15,13 +15,16 @@ model's, one after the other) and gives their median, ``*_cost_pairs``, and
 (noise on this shared host only ever adds time, so the fastest run of each is the least
 disturbed; ``timeit``'s reasoning).
 ``end_to_end_s``: the same hour as a
-user runs it, ``fowtsim.simulate`` of ``examples/floating/dlc16_12mps_modified.yaml``
-from the case file to the written NetCDF and statistics, as a first run on the machine:
-the turbulence generated and the steady schedule made (the disk caches of
-``$FOWTSIM_CACHE_DIR`` empty, the schedule this process made forgotten; the compiled
-kernels are loaded from their cache as usual); ``end_to_end_cached_s`` the same with the
-field and the schedule from the disk caches (a later run, or the other cases of a sweep
-that share them). With ``--threads N`` (issue 15) the disk's
+user runs it, ``fowtsim run examples/floating/dlc16_12mps_modified.yaml`` as a new process
+timed from its start to its exit (the interpreter, the imports, the case file, the written
+NetCDF, statistics and figure), as a first run on the machine: the disk caches of
+``$FOWTSIM_CACHE_DIR`` empty, so the windIO files are parsed and checked against windIO's
+schema, the turbulence generated and the steady schedule made (the compiled kernels are
+loaded from their cache as usual); ``end_to_end_cached_s`` the same run again, with the
+parsed windIO files, the field and the schedule from the disk caches (a later run, or the
+other cases of a sweep that share them). Before 2026-12-22 both were timed inside this
+process after its own hour, which had already imported fowtsim, loaded the kernels and
+parsed the windIO files (3.5-5.5 s less on the host of that day). that share them). With ``--threads N`` (issue 15) the disk's
 stations are solved on N threads: the hour also runs on one thread in the same process
 and the line adds ``threads``, ``loop_s_one_thread`` and ``thread_speedup`` (the
 one-thread loop's time over the N-thread one); the end-to-end runs use N threads.
@@ -127,30 +130,26 @@ def main() -> dict:
 
 
 def end_to_end() -> dict:
-    """Case file to written results, the field generated, then from the cache."""
+    """``fowtsim run`` of the case as a new process, first with empty disk caches, then again."""
+    import subprocess
     import tempfile
     from pathlib import Path
 
-    import fowtsim
-    from fowtsim.cases import control_study
+    import numba
 
     case = Path(__file__).resolve().parents[1] / "examples" / "floating" / "dlc16_12mps_modified.yaml"
     out: dict = {}
-    original = os.environ.get("FOWTSIM_CACHE_DIR")
     with tempfile.TemporaryDirectory() as scratch:
-        # empty disk caches (wind, schedule); the kernels' folder was fixed at import
-        os.environ["FOWTSIM_CACHE_DIR"] = scratch
-        try:
-            for key in ("end_to_end_s", "end_to_end_cached_s"):
-                control_study._STEADY_POINTS.clear()  # as a new process: the schedule from disk or made
-                t0 = time.perf_counter()
-                fowtsim.simulate(case, Path(scratch) / "out", threads=THREADS)
-                out[key] = time.perf_counter() - t0
-        finally:
-            if original is None:
-                del os.environ["FOWTSIM_CACHE_DIR"]
-            else:
-                os.environ["FOWTSIM_CACHE_DIR"] = original
+        # empty disk caches (windIO parses, wind fields, schedules); the kernels' own cache kept
+        env = dict(os.environ, FOWTSIM_CACHE_DIR=scratch, NUMBA_CACHE_DIR=numba.config.CACHE_DIR,
+                   NUMBA_NUM_THREADS=str(THREADS))
+        command = [sys.executable, "-c", "from fowtsim.cli import main; main()", "run", str(case),
+                   "--threads", str(THREADS)]
+        for key in ("end_to_end_s", "end_to_end_cached_s"):
+            t0 = time.perf_counter()
+            subprocess.run(command + ["--out", str(Path(scratch) / key)], env=env, check=True,
+                           stdout=subprocess.DEVNULL)
+            out[key] = time.perf_counter() - t0
     return out
 
 
