@@ -53,7 +53,7 @@ from fowtsim.sim.platform import (PlatformModel, PlatformState, SimulationUnstab
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.rotor import (Drivetrain, body_sector_points, check_wind_signal, record_rotor, rotor_aero_step,
                                hub_wind_and_disk_average, rotor_after_loads, rotor_arrays, rotor_platform_loads,
-                               rotor_pose, station_inflow)
+                               pose_points, rotor_frame, rotor_pose, station_inflow)
 from fowtsim.sim.state import C_WIND_OP, FLOATING_ROTOR_CHANNELS as ROTOR_CHANNELS, LOOP_STATUS
 from fowtsim.sim.state import N_ROTOR_RECORD, N_TURBINE_STATE as N_STATE, OMEGA, PLATFORM_CHANNELS, ROTOR_LOAD_CHANNELS
 from fowtsim.sim.state import PLATFORM_ACCELERATION_CHANNELS, channel_variables, rotor_channels
@@ -93,9 +93,11 @@ def floating_rotor(t, y, pitch, torque, scale, warm, rotor, gear, rotor_force):
 
 
 @njit(parallel=True)
-def stations_beside_held_loads(grid, sector_xyz, sector_vel, rot, wind_in, offsets, weights, wind, omega, pitch, disk,
-                               memory, t, step, y_pred, rad, exc, vel_hist, head, held, balance, terms):
-    """The rotor's stations (their wind, :func:`fowtsim.sim.rotor.station_inflow`, then their
+def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz, sector_vel, rot, wind_in, offsets,
+                               weights, wind, omega, pitch, disk, memory, t, step, y_pred, rad, exc, vel_hist, head,
+                               held, balance, terms):
+    """The rotor's stations (their sector points posed, :func:`fowtsim.sim.rotor.pose_points`
+    at pose q and rates v, their wind, :func:`fowtsim.sim.rotor.station_inflow`, then their
     warm BEMT and, with ``terms``, their load terms, :func:`fowtsim.aero.rotor.station_load_terms`)
     and the hydrodynamic held loads (:func:`hydro_held_loads`, into ``held``) on
     the disk's threads at once, one share each; returns the residual evaluations. Each
@@ -108,6 +110,7 @@ def stations_beside_held_loads(grid, sector_xyz, sector_vel, rot, wind_in, offse
     stations in the loop, several times what they cost alone). The times run from the
     region's start, so a thread that wakes late takes fewer stations."""
     n_r = disk.r.shape[0]
+    n_t = disk.e_t.shape[0]
     packets = disk.threads
     first = balance[0]
     n_eval = 0
@@ -121,6 +124,7 @@ def stations_beside_held_loads(grid, sector_xyz, sector_vel, rot, wind_in, offse
             lo = first + rest * (packet - 1) // (packets - 1)
             hi = first + rest * packet // (packets - 1)
         for i in range(lo, hi):
+            pose_points(i * n_t, (i + 1) * n_t, q, v, body_points, platform_rot, sector_xyz, sector_vel)
             station_inflow(i, t, grid, sector_xyz, sector_vel, rot, wind_in, offsets, weights, wind)
             n_eval += solve_one_station(i, i, wind, omega, pitch, disk, memory, True)
             if terms:
@@ -170,15 +174,18 @@ def _rotor_beside_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor,
                              held):
     kin, work = rotor.kinematics, rotor.work
     omega = y_pred[OMEGA]
-    rotor_pose(y_pred[:6], y_pred[6:12], rotor.geometry, kin)
+    q, v = y_pred[:6], y_pred[6:12]
+    # the sector points are posed beside their stations' solves, the frame here
+    rotor_frame(q, v, rotor.geometry, kin)
     sample = work.sector_sample
     # the quasi-steady rotor's loads are its BEMT's own: their terms are made beside each
     # station's solve (with dynamic inflow or the unsteady airfoil they come after it)
     terms = rotor.inflow.mode == MODE_QUASI_STEADY and rotor.airfoil.mode == MODE_STEADY
-    solved = stations_beside_held_loads(rotor.wind, kin.sector_xyz, kin.sector_vel, kin.rot, work.wind_in,
-                                        sample.offsets, sample.weights, work.wind_shaft, omega, pitch, disk,
-                                        rotor.memory, t, step, y_pred, platform.radiation, platform.excitation,
-                                        state.vel_hist, state.counters[1], held, work.balance, terms)
+    solved = stations_beside_held_loads(rotor.wind, q, v, rotor.geometry.body_points, kin.platform_rot,
+                                        kin.sector_xyz, kin.sector_vel, kin.rot, work.wind_in, sample.offsets,
+                                        sample.weights, work.wind_shaft, omega, pitch, disk, rotor.memory, t, step,
+                                        y_pred, platform.radiation, platform.excitation, state.vel_hist,
+                                        state.counters[1], held, work.balance, terms)
     hh, ra = hub_wind_and_disk_average(t, rotor)
     disk_loads_solved(t, work.wind_shaft, omega, pitch, disk, rotor.memory, rotor.inflow, rotor.airfoil, True,
                       work.hub, solved, terms)

@@ -232,22 +232,23 @@ def rotor_pose(q, v, geometry, kinematics):
     ``kinematics`` (:class:`RotorKinematics`): positions and velocities of the sectors and
     the apex, and ``rot`` = R R_tilt, the shaft frame in inertial axes.
     """
-    body_points, apex_body, shaft_body = geometry.body_points, geometry.apex_body, geometry.shaft_body
-    sector_xyz, sector_vel, hub_xyz, hub_vel, rot, platform_rot = kinematics
+    rotor_frame(q, v, geometry, kinematics)
+    pose_points(0, geometry.body_points.shape[1], q, v, geometry.body_points, kinematics.platform_rot,
+                kinematics.sector_xyz, kinematics.sector_vel)
+
+
+@njit(inline="always")
+def rotor_frame(q, v, geometry, kinematics):
+    """The part of :func:`rotor_pose` that is not per sector point: the platform rotation
+    (``kinematics.platform_rot``), the apex's position and velocity and the shaft frame;
+    a threaded step poses the points of each station beside its solve
+    (:func:`pose_points`)."""
+    apex_body, shaft_body = geometry.apex_body, geometry.shaft_body
+    hub_xyz, hub_vel, rot, platform_rot = (kinematics.hub_xyz, kinematics.hub_vel, kinematics.rot,
+                                           kinematics.platform_rot)
     rotation_xyz(q[3], q[4], q[5], platform_rot)
     R = platform_rot
     wx, wy, wz = v[3], v[4], v[5]
-    for p in range(body_points.shape[1]):
-        bx, by, bz = body_points[0, p], body_points[1, p], body_points[2, p]
-        rx = R[0, 0] * bx + R[0, 1] * by + R[0, 2] * bz
-        ry = R[1, 0] * bx + R[1, 1] * by + R[1, 2] * bz
-        rz = R[2, 0] * bx + R[2, 1] * by + R[2, 2] * bz
-        sector_xyz[0, p] = q[0] + rx
-        sector_xyz[1, p] = q[1] + ry
-        sector_xyz[2, p] = q[2] + rz
-        sector_vel[0, p] = v[0] + wy * rz - wz * ry
-        sector_vel[1, p] = v[1] + wz * rx - wx * rz
-        sector_vel[2, p] = v[2] + wx * ry - wy * rx
     bx, by, bz = apex_body[0], apex_body[1], apex_body[2]
     rx = R[0, 0] * bx + R[0, 1] * by + R[0, 2] * bz
     ry = R[1, 0] * bx + R[1, 1] * by + R[1, 2] * bz
@@ -261,6 +262,24 @@ def rotor_pose(q, v, geometry, kinematics):
     for i in range(3):
         for j in range(3):
             rot[i, j] = R[i, 0] * shaft_body[0, j] + R[i, 1] * shaft_body[1, j] + R[i, 2] * shaft_body[2, j]
+
+
+@njit(inline="always")
+def pose_points(p0, p1, q, v, body_points, R, sector_xyz, sector_vel):
+    """Positions and velocities of sector points p0 .. p1 - 1 for pose q, rates v and the
+    platform rotation R (:func:`rotor_frame`)."""
+    wx, wy, wz = v[3], v[4], v[5]
+    for p in range(p0, p1):
+        bx, by, bz = body_points[0, p], body_points[1, p], body_points[2, p]
+        rx = R[0, 0] * bx + R[0, 1] * by + R[0, 2] * bz
+        ry = R[1, 0] * bx + R[1, 1] * by + R[1, 2] * bz
+        rz = R[2, 0] * bx + R[2, 1] * by + R[2, 2] * bz
+        sector_xyz[0, p] = q[0] + rx
+        sector_xyz[1, p] = q[1] + ry
+        sector_xyz[2, p] = q[2] + rz
+        sector_vel[0, p] = v[0] + wy * rz - wz * ry
+        sector_vel[1, p] = v[1] + wz * rx - wx * rz
+        sector_vel[2, p] = v[2] + wx * ry - wy * rx
 
 
 @njit
