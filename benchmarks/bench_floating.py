@@ -24,7 +24,8 @@ loaded from their cache as usual); ``end_to_end_cached_s`` the same run again, w
 parsed windIO files, the field and the schedule from the disk caches (a later run, or the
 other cases of a sweep that share them). Before 2026-12-22 both were timed inside this
 process after its own hour, which had already imported fowtsim, loaded the kernels and
-parsed the windIO files (3.5-5.5 s less on the host of that day). that share them). With ``--threads N`` (issue 15) the disk's
+parsed the windIO files (3.5 s less for a first run, 1.1 s for a later one, on the host of
+2026-12-22). With ``--threads N`` (issue 15) the disk's
 stations are solved on N threads: the hour also runs on one thread in the same process
 and the line adds ``threads``, ``loop_s_one_thread`` and ``thread_speedup`` (the
 one-thread loop's time over the N-thread one); the end-to-end runs use N threads.
