@@ -1,5 +1,5 @@
-"""The parsed-windIO cache (issue 15: a process that reads a windIO file pays ruamel's
-parse and windIO's schema check once per machine, not once per process): what it serves
+"""The parsed-windIO cache (issue 15: a process that reads a windIO file pays the parse
+and windIO's schema check once per machine, not once per process): what it serves
 is windIO's own parse, an edited file is parsed again, a spoilt entry is replaced, and it
 can be turned off. Kind: behaviour, against windIO's loader."""
 
@@ -37,7 +37,9 @@ def test_a_second_process_reads_windios_parse_from_the_cache(iea15, tmp_path, mo
     own = windIO.load_yaml(str(iea15))
     first = windio._cached_parse(iea15)
     assert first == own and len(_entries(tmp_path)) == 1
-    monkeypatch.setattr(windIO, "load_yaml", _no_parse)  # a new process: no parse, the same dict
+    # a new process: no parse (neither libyaml's nor windIO's), the same dict
+    monkeypatch.setattr(windio, "load_yaml12", _no_parse)
+    monkeypatch.setattr(windIO, "load_yaml", _no_parse)
     assert windio._cached_parse(iea15) == own
 
 
@@ -47,13 +49,11 @@ def test_an_edited_file_is_parsed_and_checked_again(iea15, tmp_path, monkeypatch
     edited = text.replace("name: IEA 15MW", "name: IEA 15MW edited", 1)
     assert edited != text
     iea15.write_text(edited)
-    import windIO
-
     calls = []
-    original = windIO.load_yaml
-    monkeypatch.setattr(windIO, "load_yaml", lambda *a, **k: calls.append(a) or original(*a, **k))
+    original = windio.load_yaml12
+    monkeypatch.setattr(windio, "load_yaml12", lambda path, *a: calls.append(path) or original(path, *a))
     windio._cached_parse(iea15)
-    assert len(calls) == 1 and len(_entries(tmp_path)) == 2
+    assert calls.count(iea15) == 1 and len(_entries(tmp_path)) == 2
     # a file that breaks windIO's schema is never served from anywhere
     iea15.write_text(text.replace("components:", "componentz:", 1))
     with pytest.raises(InputFileError, match="no 'components' block"):

@@ -21,6 +21,7 @@ import numpy as np
 from fowtsim._numerics.jit import cache_enabled, cache_root
 from fowtsim.io.errors import InputFileError, require_file
 from fowtsim.io.tables import atomic_path
+from fowtsim.io.yaml12 import load_yaml12
 from fowtsim.model.platform import Member
 from fowtsim.model.rotor import Airfoil, Blade, Rotor
 from fowtsim.model.turbine import Drivetrain, OperatingLimits, Turbine
@@ -91,7 +92,7 @@ def _parse(p: Path) -> dict:
     import windIO
 
     try:
-        data = windIO.load_yaml(str(p))
+        data = load_yaml12(p, windIO.load_yaml)
     except Exception as exc:  # ruamel raises many types for malformed YAML
         raise InputFileError(p, f"not a readable YAML file ({type(exc).__name__}: {exc})") from None
     if not isinstance(data, dict) or "components" not in data:
@@ -101,13 +102,22 @@ def _parse(p: Path) -> dict:
 
 
 def _check_schema(path: Path, data: dict) -> None:
-    """windIO's own validator against its turbine schema (extra keys allowed, as windIO's
-    example files carry some); its findings, each with the key's path, as one error."""
+    """windIO's own validation against its turbine schema (extra keys allowed, as windIO's
+    example files carry some); its findings, each with the key's path, as one error.
+    These are the steps of ``windIO.validate(data, "turbine/turbine_schema",
+    restrictive=False)``, with the schema read by :func:`fowtsim.io.yaml12.load_yaml12`
+    (0.48 s of windIO's 0.7 s was its pure-Python read of the schema) and checked as
+    windIO checks it: the draft the schema names, windIO's registry, windIO's messages."""
     import jsonschema
     import windIO
+    from windIO.schemas import schema_validation_error_formatter, schemaPath
+    from windIO.validator import registry
 
+    schema = load_yaml12(schemaPath / "turbine" / "turbine_schema.yaml", windIO.load_yaml)
     try:
-        windIO.validate(data, "turbine/turbine_schema", restrictive=False)
+        cls = jsonschema.validators.validator_for(schema)
+        cls.check_schema(schema)
+        schema_validation_error_formatter(cls(schema, registry=registry).iter_errors(data), schema["$id"])
     except jsonschema.exceptions.ValidationError as exc:
         found = [line.split(": ", 1)[1] for line in exc.message.splitlines() if line.startswith("Error ")]
         raise InputFileError(path, "does not follow windIO's turbine schema: " + "; ".join(found or [exc.message])) \
