@@ -18,6 +18,14 @@ def add_force(out, px, py, pz, fx, fy, fz):
 
 
 @njit(inline="always")
+def add_forces(points, out):
+    """:func:`add_force` of each row ``(px, py, pz, fx, fy, fz)`` of ``points`` (n, 6), in
+    the rows' order (the same sums as adding each force where it is made)."""
+    for k in range(points.shape[0]):
+        add_force(out, points[k, 0], points[k, 1], points[k, 2], points[k, 3], points[k, 4], points[k, 5])
+
+
+@njit(inline="always")
 def moment(px, py, pz, fx, fy, fz):
     """``p x f``, the moment about the reference point of a force f applied at p."""
     return py * fz - pz * fy, pz * fx - px * fz, px * fy - py * fx

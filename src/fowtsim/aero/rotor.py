@@ -35,7 +35,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fowtsim._numerics import dispatch_on_first, njit, prange
-from fowtsim._numerics.wrench import add_force, moment
+from fowtsim._numerics.wrench import moment
 from fowtsim.aero import bemt
 from fowtsim.aero.dynamic_inflow import (MODE_QUASI_STEADY, DynamicInflow, InflowState, begin_step, end_step,
                                          filter_station)
@@ -346,9 +346,18 @@ def _add_station_loads(i, disk, sectors, hub):
     """Add station i's sector loads (Eqs. 5-6) about the apex to ``hub``."""
     position = disk.position
     q_c = _station_dynamic_pressure(i, disk)
+    # in registers: stored into hub sector by sector, each sum waited on its store
+    h0, h1, h2, h3, h4, h5 = hub[0], hub[1], hub[2], hub[3], hub[4], hub[5]
     for j in range(disk.e_t.shape[0]):
         fx, fy, fz = _sector_force(i, j, disk, sectors, q_c)
-        add_force(hub, position[i, j, 0], position[i, j, 1], position[i, j, 2], fx, fy, fz)
+        mx, my, mz = moment(position[i, j, 0], position[i, j, 1], position[i, j, 2], fx, fy, fz)
+        h0 += fx
+        h1 += fy
+        h2 += fz
+        h3 += mx
+        h4 += my
+        h5 += mz
+    hub[0], hub[1], hub[2], hub[3], hub[4], hub[5] = h0, h1, h2, h3, h4, h5
 
 
 @njit(inline="always")
@@ -373,11 +382,23 @@ def station_load_terms(i, disk, sectors, terms):
 
 
 @njit(inline="always")
-def _add_station_terms(terms, hub):
-    # sector by sector, as _add_station_loads adds them
-    for j in range(terms.shape[1]):
-        for k in range(6):
-            hub[k] += terms[k, j]
+def _add_terms_of_stations(work, n_r, n_t, hub):
+    """The sum of the stations' load terms (:func:`station_load_terms`, the first six rows
+    of each station's slab of ``work``) into ``hub``: station by station, sector by
+    sector, as :func:`_add_station_loads` adds them. The sums are kept in registers and
+    the slabs indexed, not viewed: through ``hub``'s memory each sum waited on its store
+    (1.3 us a disk more), and a view a station costs a reference count; this is the
+    threaded step's serial part."""
+    h0, h1, h2, h3, h4, h5 = hub[0], hub[1], hub[2], hub[3], hub[4], hub[5]
+    for i in range(n_r):
+        for j in range(n_t):
+            h0 += work[i, 0, j]
+            h1 += work[i, 1, j]
+            h2 += work[i, 2, j]
+            h3 += work[i, 3, j]
+            h4 += work[i, 4, j]
+            h5 += work[i, 5, j]
+    hub[0], hub[1], hub[2], hub[3], hub[4], hub[5] = h0, h1, h2, h3, h4, h5
 
 
 @njit(inline="always")
@@ -462,6 +483,9 @@ def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
     n_t = disk.e_t.shape[0]
     for k in range(6):
         hub[k] = 0.0
+    if terms_ready:
+        _add_terms_of_stations(work, n_r, n_t, hub)
+        return solved
     n_eval = solved
     parallel = n_eval >= 0
     if not parallel:
@@ -504,10 +528,7 @@ def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
         if unsteady:
             airfoil_station(i, station[i], airfoil, ua_old, ua_new, ua_h, omega, pitch_rate, polars)
             station = airfoil.sectors
-        if terms_ready:
-            _add_station_terms(work[i, :6], hub)
-        else:
-            _add_station_loads(i, disk, station, hub)
+        _add_station_loads(i, disk, station, hub)
     if dynamic:
         end_step(inflow, a_sum / (n_r * n_t), u0_sum / (n_r * n_t))
     if unsteady:

@@ -91,28 +91,46 @@ def morison_drag_force(q, v, rot, position, axis, section_a, section_b, coeffici
     ``wave_velocity`` (n_strips, 3) holds the particle velocity at each strip for the
     current time; angular velocity is taken as the rotation rates (small angles).
     """
-    wx, wy, wz = v[3], v[4], v[5]
     for s in range(coefficient.shape[0]):
-        rx, ry, rz = _rotate(rot, position, s)
-        ax, ay, az = _rotate(rot, axis, s)
-        # relative velocity: wave minus structure (v + omega x r)
-        ux = wave_velocity[s, 0] - (v[0] + wy * rz - wz * ry)
-        uy = wave_velocity[s, 1] - (v[1] + wz * rx - wx * rz)
-        uz = wave_velocity[s, 2] - (v[2] + wx * ry - wy * rx)
-        along = ux * ax + uy * ay + uz * az
-        nx = ux - along * ax
-        ny = uy - along * ay
-        nz = uz - along * az
-        c = coefficient[s, 0] * (nx * nx + ny * ny + nz * nz) ** 0.5
-        fx, fy, fz = c * nx, c * ny, c * nz
-        if coefficient[s, 1] != 0.0 or coefficient[s, 2] != 0.0:
-            e1x, e1y, e1z = _rotate(rot, section_a, s)
-            e2x, e2y, e2z = _rotate(rot, section_b, s)
-            ua = nx * e1x + ny * e1y + nz * e1z
-            ub = nx * e2x + ny * e2y + nz * e2z
-            ca = coefficient[s, 1] * abs(ua) * ua
-            cb = coefficient[s, 2] * abs(ub) * ub
-            fx += ca * e1x + cb * e2x
-            fy += ca * e1y + cb * e2y
-            fz += ca * e1z + cb * e2z
+        rx, ry, rz, fx, fy, fz = _strip_force(s, v, rot, position, axis, section_a, section_b, coefficient,
+                                              wave_velocity)
         add_force(out, rx, ry, rz, fx, fy, fz)
+
+
+@njit
+def morison_strip_forces(q, v, rot, position, axis, section_a, section_b, coefficient, wave_velocity, strips):
+    """Each strip's drag as :func:`morison_drag_force` makes it, with the strip's centre:
+    ``strips[s] = (rx, ry, rz, fx, fy, fz)`` (n_strips, 6), for
+    :func:`fowtsim._numerics.wrench.add_forces` to sum (the same sums bit for bit)."""
+    for s in range(coefficient.shape[0]):
+        strips[s, 0], strips[s, 1], strips[s, 2], strips[s, 3], strips[s, 4], strips[s, 5] = _strip_force(
+            s, v, rot, position, axis, section_a, section_b, coefficient, wave_velocity)
+
+
+@njit(inline="always")
+def _strip_force(s, v, rot, position, axis, section_a, section_b, coefficient, wave_velocity):
+    """Strip s's centre and drag (rx, ry, rz, fx, fy, fz) in the inertial axes."""
+    wx, wy, wz = v[3], v[4], v[5]
+    rx, ry, rz = _rotate(rot, position, s)
+    ax, ay, az = _rotate(rot, axis, s)
+    # relative velocity: wave minus structure (v + omega x r)
+    ux = wave_velocity[s, 0] - (v[0] + wy * rz - wz * ry)
+    uy = wave_velocity[s, 1] - (v[1] + wz * rx - wx * rz)
+    uz = wave_velocity[s, 2] - (v[2] + wx * ry - wy * rx)
+    along = ux * ax + uy * ay + uz * az
+    nx = ux - along * ax
+    ny = uy - along * ay
+    nz = uz - along * az
+    c = coefficient[s, 0] * (nx * nx + ny * ny + nz * nz) ** 0.5
+    fx, fy, fz = c * nx, c * ny, c * nz
+    if coefficient[s, 1] != 0.0 or coefficient[s, 2] != 0.0:
+        e1x, e1y, e1z = _rotate(rot, section_a, s)
+        e2x, e2y, e2z = _rotate(rot, section_b, s)
+        ua = nx * e1x + ny * e1y + nz * e1z
+        ub = nx * e2x + ny * e2y + nz * e2z
+        ca = coefficient[s, 1] * abs(ua) * ua
+        cb = coefficient[s, 2] * abs(ub) * ub
+        fx += ca * e1x + cb * e2x
+        fy += ca * e1y + cb * e2y
+        fz += ca * e1z + cb * e2z
+    return rx, ry, rz, fx, fy, fz

@@ -71,29 +71,53 @@ def mooring_force(q, rot, anchor, fairlead, properties, hv, tension, work, out):
     (n, 2) and the fairlead tensions (n,). Returns False if a line failed to converge."""
     ok = True
     for i in range(anchor.shape[0]):
-        px = rot[0, 0] * fairlead[i, 0] + rot[0, 1] * fairlead[i, 1] + rot[0, 2] * fairlead[i, 2]
-        py = rot[1, 0] * fairlead[i, 0] + rot[1, 1] * fairlead[i, 1] + rot[1, 2] * fairlead[i, 2]
-        pz = rot[2, 0] * fairlead[i, 0] + rot[2, 1] * fairlead[i, 1] + rot[2, 2] * fairlead[i, 2]
-        dx = q[0] + px - anchor[i, 0]
-        dy = q[1] + py - anchor[i, 1]
-        zf = q[2] + pz - anchor[i, 2]
-        xf = math.sqrt(dx * dx + dy * dy)
-        h, v, it = solve_catenary(xf, zf, properties[i, 0], properties[i, 1], properties[i, 2],
-                                  properties[i, 3], hv[i, 0], hv[i, 1], work)
-        if it < 0:
-            ok = False
-            h, v, it = solve_catenary(xf, zf, properties[i, 0], properties[i, 1], properties[i, 2],
-                                      properties[i, 3], -1.0, 0.0, work)
-            if it >= 0:
-                ok = True
-        hv[i, 0] = h
-        hv[i, 1] = v
-        tension[i] = math.sqrt(h * h + v * v)
-        cx = dx / xf if xf > 0.0 else 0.0
-        cy = dy / xf if xf > 0.0 else 0.0
-        fx, fy, fz = -h * cx, -h * cy, -v
+        converged, px, py, pz, fx, fy, fz = _line_force(i, q, rot, anchor, fairlead, properties, hv, tension, work)
+        ok = ok and converged
         add_force(out, px, py, pz, fx, fy, fz)
     return ok
+
+
+@njit
+def mooring_line_forces(q, rot, anchor, fairlead, properties, hv, tension, work, lines):
+    """Each line's fairlead load as :func:`mooring_force` makes it, with the fairlead:
+    ``lines[i] = (px, py, pz, fx, fy, fz)`` (n, 6), for
+    :func:`fowtsim._numerics.wrench.add_forces` to sum (the same sums bit for bit); the
+    same updates of ``hv`` and ``tension``, the same result."""
+    ok = True
+    for i in range(anchor.shape[0]):
+        converged, lines[i, 0], lines[i, 1], lines[i, 2], lines[i, 3], lines[i, 4], lines[i, 5] = _line_force(
+            i, q, rot, anchor, fairlead, properties, hv, tension, work)
+        ok = ok and converged
+    return ok
+
+
+@njit(inline="always")
+def _line_force(i, q, rot, anchor, fairlead, properties, hv, tension, work):
+    """Line i's catenary at pose q (warm from ``hv``, which it updates, as ``tension``):
+    (converged, px, py, pz, fx, fy, fz), the fairlead about the reference point and the
+    line's pull on it in the inertial axes."""
+    ok = True
+    px = rot[0, 0] * fairlead[i, 0] + rot[0, 1] * fairlead[i, 1] + rot[0, 2] * fairlead[i, 2]
+    py = rot[1, 0] * fairlead[i, 0] + rot[1, 1] * fairlead[i, 1] + rot[1, 2] * fairlead[i, 2]
+    pz = rot[2, 0] * fairlead[i, 0] + rot[2, 1] * fairlead[i, 1] + rot[2, 2] * fairlead[i, 2]
+    dx = q[0] + px - anchor[i, 0]
+    dy = q[1] + py - anchor[i, 1]
+    zf = q[2] + pz - anchor[i, 2]
+    xf = math.sqrt(dx * dx + dy * dy)
+    h, v, it = solve_catenary(xf, zf, properties[i, 0], properties[i, 1], properties[i, 2],
+                              properties[i, 3], hv[i, 0], hv[i, 1], work)
+    if it < 0:
+        ok = False
+        h, v, it = solve_catenary(xf, zf, properties[i, 0], properties[i, 1], properties[i, 2],
+                                  properties[i, 3], -1.0, 0.0, work)
+        if it >= 0:
+            ok = True
+    hv[i, 0] = h
+    hv[i, 1] = v
+    tension[i] = math.sqrt(h * h + v * v)
+    cx = dx / xf if xf > 0.0 else 0.0
+    cy = dy / xf if xf > 0.0 else 0.0
+    return ok, px, py, pz, -h * cx, -h * cy, -v
 
 
 def mooring_stiffness(lines: QuasiStaticLines, q0: np.ndarray | None = None,

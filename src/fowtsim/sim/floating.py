@@ -49,7 +49,7 @@ from fowtsim.sim.drivers import platform_dataset, static_equilibrium
 from fowtsim.sim.integrators import AB, abm_predict, push_history
 from fowtsim.sim.platform import (PlatformModel, PlatformState, SimulationUnstable, StepWork, _derivative,
                                   correct_step, describe_state, hydro_held_loads, platform_initial_loads,
-                                  platform_state, platform_status, step_work, wave_ramp_factor)
+                                  platform_state, platform_status, point_forces, step_work, wave_ramp_factor)
 from fowtsim.sim.control import compiled_controller, controller_command, current_commands
 from fowtsim.sim.rotor import (Drivetrain, body_sector_points, check_wind_signal, record_rotor, rotor_aero_step,
                                hub_wind_and_disk_average, rotor_after_loads, rotor_arrays, rotor_platform_loads,
@@ -95,15 +95,17 @@ def floating_rotor(t, y, pitch, torque, scale, warm, rotor, gear, rotor_force):
 @njit(parallel=True)
 def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz, sector_vel, rot, wind_in, offsets,
                                weights, wind, omega, pitch, disk, memory, t, step, y_pred, rad, exc, vel_hist, head,
-                               held, balance, terms):
+                               held, drag, mooring, hv, loads, balance, terms):
     """The rotor's stations (their sector points posed, :func:`fowtsim.sim.rotor.pose_points`
     at pose q and rates v, their wind, :func:`fowtsim.sim.rotor.station_inflow`, then their
     warm BEMT and, with ``terms``, their load terms, :func:`fowtsim.aero.rotor.station_load_terms`)
-    and the hydrodynamic held loads (:func:`hydro_held_loads`, into ``held``) on
-    the disk's threads at once, one share each; returns the residual evaluations. Each
-    station writes only its own points, rows and scratch slab and the held loads
-    only ``held``: the same numbers whichever thread computes them. The first share is the
-    held loads and ``balance[0]`` stations, the others split the rest; each share's time
+    and the platform's loads that need only the prediction ``y_pred`` (the hydrodynamic
+    held loads, :func:`hydro_held_loads`, into ``held``; the drag strips' and the mooring
+    lines' forces, :func:`fowtsim.sim.platform.point_forces`, into ``loads``, the lines
+    warm from ``hv``) on the disk's threads at once, one share each; returns the residual
+    evaluations. Each station writes only its own points, rows and scratch slab and the
+    platform's part only ``held``, ``hv`` and ``loads``: the same numbers whichever thread
+    computes them. The first share is the platform's part and ``balance[0]`` stations, the others split the rest; each share's time
     (``balance[1:]``, processor cycles) moves a station between the first share and the others
     when they differ by more than half a station's (:func:`rebalance`), so the share-out
     follows the case and the host (measured: the held loads cost about as much as 16
@@ -118,6 +120,7 @@ def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz
     for packet in prange(packets):
         if packet == 0:
             hydro_held_loads(t, step, y_pred, rad, exc, vel_hist, head, held)
+            loads.converged[0] = point_forces(step, y_pred, drag, mooring, hv, loads)
             lo, hi = 0, first
         else:
             rest = n_r - first
@@ -153,25 +156,27 @@ def rebalance(balance, n_stations, packets):
 
 
 def rotor_and_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
-                         held):
+                         held, loads):
     """Steps 2-3 of a turbine step at the prediction ``y_pred``: the rotor (warm; its loads
     on the platform into ``rotor_force``, as :func:`floating_rotor`) and the hydrodynamic
-    held loads (into ``held``); returns (HHwind, RAwind, hub fore-aft velocity). ``disk``
-    is ``rotor.disk``: a threaded disk (:class:`ParallelDiskArrays`) computes the held
-    loads beside its stations, the same numbers as one after the other. Compiled code only."""
+    held loads (into ``held``); returns (HHwind, RAwind, hub fore-aft velocity, whether
+    the prediction's :func:`fowtsim.sim.platform.point_forces` are in ``loads``).
+    ``disk`` is ``rotor.disk``: a threaded disk (:class:`ParallelDiskArrays`) computes the
+    held loads and the prediction's point forces beside its stations, the same numbers as
+    one after the other. Compiled code only."""
     raise NotImplementedError("compiled code only")
 
 
 def _rotor_then_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
-                           held):
+                           held, loads):
     hh, ra, xdot = floating_rotor(t, y_pred, pitch, torque, scale, True, rotor, gear, rotor_force)
     hydro_held_loads(t, step, y_pred, platform.radiation, platform.excitation, state.vel_hist, state.counters[1],
                      held)
-    return hh, ra, xdot
+    return hh, ra, xdot, False
 
 
 def _rotor_beside_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
-                             held):
+                             held, loads):
     kin, work = rotor.kinematics, rotor.work
     omega = y_pred[OMEGA]
     q, v = y_pred[:6], y_pred[6:12]
@@ -185,13 +190,14 @@ def _rotor_beside_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor,
                                         kin.sector_xyz, kin.sector_vel, kin.rot, work.wind_in, sample.offsets,
                                         sample.weights, work.wind_shaft, omega, pitch, disk, rotor.memory, t, step,
                                         y_pred, platform.radiation, platform.excitation, state.vel_hist,
-                                        state.counters[1], held, work.balance, terms)
+                                        state.counters[1], held, platform.drag, platform.mooring, state.hv, loads,
+                                        work.balance, terms)
     hh, ra = hub_wind_and_disk_average(t, rotor)
     disk_loads_solved(t, work.wind_shaft, omega, pitch, disk, rotor.memory, rotor.inflow, rotor.airfoil, True,
                       work.hub, solved, terms)
     rotor_after_loads(t, omega, True, rotor)
     rotor_platform_loads(work.hub, gear * torque, kin.rot, kin.hub_xyz, y_pred[:6], scale, rotor_force)
-    return hh, ra, kin.hub_vel[0]
+    return hh, ra, kin.hub_vel[0], True
 
 
 dispatch_on_first(rotor_and_held_loads, {DiskArrays: _rotor_then_held_loads,
@@ -212,16 +218,16 @@ def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, 
     hub = rotor.work.hub
     t_next = (n + 1) * dt
     abm_predict(y, f_hist, counters[0], dt, AB, work.y_pred)
-    hh, ra, xdot = rotor_and_held_loads(rotor.disk, t_next, n + 1, work.y_pred, pitch, torque,
-                                        forcing.thrust_ramp[n + 1], rotor, gear, rotor_force, platform, state,
-                                        work.held)
+    hh, ra, xdot, points = rotor_and_held_loads(rotor.disk, t_next, n + 1, work.y_pred, pitch, torque,
+                                                forcing.thrust_ramp[n + 1], rotor, gear, rotor_force, platform,
+                                                state, work.held, work.loads)
     external = forcing.external[n + 1]
     for i in range(6):
         rotor_force[i] += external[i]
     for i in range(6):
         work.held[i] += rotor_force[i]
     work.rates[0] = (hub[3] - gear * torque) / inertia  # Eq. (9), the commands held over the step
-    ok = correct_step(n, dt, state, platform, work)
+    ok = correct_step(n, dt, state, platform, work, points)
     _record(n + 1, y, pitch, torque, efficiency, gear, rotor, hh, ra, xdot, rec)
     for i in range(tension.size):
         rec.tension[n + 1, i] = tension[i]
@@ -424,7 +430,7 @@ class FloatingTurbine:
         rec = Records(np.full((n + 1, N_STATE), np.nan), np.full((n + 1, N_ROTOR_RECORD), np.nan),
                       np.full((n + 1, n_lines), np.nan), np.full((n + 1, 6), np.nan))
         run = _Run(platform_state(y, model), Forcing(external, self.ramp), model.packed(), self.rotor.arrays(),
-                   self.rotor.drivetrain(), step_work(N_STATE, model.lines.n_lines), rec)
+                   self.rotor.drivetrain(), step_work(N_STATE, model.lines.n_lines, model.strips.n_strips), rec)
         gear = self.turbine.drivetrain.gearbox_ratio
         self.controller.reset(Measurements(0.0, rotor_speed, rotor_speed * gear, pitch, torque))
         meta = dict(meta or {})

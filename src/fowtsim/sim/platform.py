@@ -19,14 +19,15 @@ from typing import NamedTuple
 import numpy as np
 
 from fowtsim._numerics import njit, rotation_xyz
+from fowtsim._numerics.wrench import add_forces
 from fowtsim.errors import ModelError, SimulationError
 from fowtsim.model.choices import DOF_NAMES
 from fowtsim.hydro.excitation import ExcitationComponents, excitation_force
 from fowtsim.hydro.hydrostatics import additional_matrix_force, hydrostatic_gravity_force
-from fowtsim.hydro.morison import DragStrips, morison_drag_force
+from fowtsim.hydro.morison import DragStrips, morison_strip_forces
 from fowtsim.hydro.radiation import RadiationMemory, memory_force_add_current, memory_force_history
 from fowtsim.model.platform import Platform
-from fowtsim.mooring.quasistatic import QuasiStaticLines, mooring_force
+from fowtsim.mooring.quasistatic import QuasiStaticLines, mooring_line_forces
 from fowtsim.sim.integrators import AB, AM, HISTORY, abm_correct, abm_predict, push_history
 from fowtsim.waves.realisation import WaveRealisation
 from fowtsim.model.choices import DRAG_MODELS, MOORING_MODELS
@@ -228,13 +229,18 @@ class PlatformModel:
 class LoadWork(NamedTuple):
     """Work arrays of :func:`platform_loads`."""
 
-    rot: np.ndarray      # (3, 3) platform rotation
-    lines: np.ndarray    # (6,) mooring solver scratch
-    tension: np.ndarray  # (n_lines,) fairlead tensions of the last evaluation [N]
+    rot: np.ndarray          # (3, 3) platform rotation
+    lines: np.ndarray        # (6,) mooring solver scratch
+    tension: np.ndarray      # (n_lines,) fairlead tensions of the last evaluation [N]
+    strips: np.ndarray       # (n_strips, 6) each drag strip's centre and force
+    line_forces: np.ndarray  # (n_lines, 6) each line's fairlead and pull
+    converged: np.ndarray    # (1,) bool: the lines of the last :func:`point_forces` converged
 
 
-def load_work(n_lines: int) -> LoadWork:
-    return LoadWork(np.empty((3, 3)), np.empty(6), np.zeros(n_lines))
+@njit
+def load_work(n_lines: int, n_strips: int) -> LoadWork:
+    return LoadWork(np.empty((3, 3)), np.empty(6), np.zeros(n_lines), np.zeros((n_strips, 6)),
+                    np.zeros((n_lines, 6)), np.ones(1, np.bool_))
 
 
 @njit
@@ -247,21 +253,47 @@ def platform_loads(step, y, platform, step_force, hv, work, force):
     ``work`` is a :class:`LoadWork` (its ``tension`` gets the fairlead tensions).
     Returns False if a mooring line failed to converge.
     """
-    body, extra, rad, drag, moor = platform.body, platform.extra, platform.radiation, platform.drag, platform.mooring
+    ok = point_forces(step, y, platform.drag, platform.mooring, hv, work)
+    sum_platform_loads(y, platform, step_force, work, force)
+    return ok
+
+
+@njit
+def point_forces(step, y, drag, mooring, hv, work):
+    """The part of :func:`platform_loads` that costs: the platform's rotation, each drag
+    strip's force and each mooring line's (its catenary solved, warm from ``hv``, the
+    tensions into ``work.tension``), into ``work`` (:class:`LoadWork`); whether the lines
+    converged. It needs only the state, so a threaded turbine step makes it for the
+    prediction beside the rotor's stations (:func:`sum_platform_loads` adds it up after).
+    ``drag``, ``mooring``: the platform's (:class:`PlatformArrays`)."""
     rot = work.rot
     q = y[:6]
     v = y[6:12]
     rotation_xyz(q[3], q[4], q[5], rot)
+    morison_strip_forces(q, v, rot, drag.position, drag.axis, drag.section_a, drag.section_b, drag.coefficient,
+                         drag.velocity[step], work.strips)
+    return mooring_line_forces(q, rot, mooring[0], mooring[1], mooring[2], hv, work.tension, work.lines,
+                               work.line_forces)
+
+
+@njit
+def sum_platform_loads(y, platform, step_force, work, force):
+    """The total load (6,) of :func:`platform_loads` into ``force``, once
+    :func:`point_forces` has made ``work``'s for the same state: the held loads, the
+    hydrostatics and the weight, the extra matrices, the radiation's current term, then
+    the strips' and the lines' forces in their order."""
+    body, extra, rad = platform.body, platform.extra, platform.radiation
+    q = y[:6]
+    v = y[6:12]
     for i in range(6):
         force[i] = step_force[i]
-    hydrostatic_gravity_force(q, rot, body.stiffness, body.buoyancy, body.center_of_buoyancy, body.weight,
+    hydrostatic_gravity_force(q, work.rot, body.stiffness, body.buoyancy, body.center_of_buoyancy, body.weight,
                               body.center_of_mass, force)
     additional_matrix_force(q, v, extra.preload, extra.stiffness, extra.linear_damping, extra.quadratic_damping,
                             force)
     memory_force_add_current(rad.kernel, rad.row, rad.col, v, force)
-    morison_drag_force(q, v, rot, drag.position, drag.axis, drag.section_a, drag.section_b, drag.coefficient,
-                       drag.velocity[step], force)
-    return mooring_force(q, rot, moor[0], moor[1], moor[2], hv, work.tension, work.lines, force)
+    add_forces(work.strips, force)
+    add_forces(work.line_forces, force)
 
 
 @njit
@@ -308,22 +340,27 @@ class StepWork(NamedTuple):
     loads: LoadWork
 
 
-def step_work(n_state: int, n_lines: int) -> StepWork:
+def step_work(n_state: int, n_lines: int, n_strips: int) -> StepWork:
     return StepWork(np.empty(n_state), np.empty(n_state), np.empty(n_state), np.empty(n_state), np.zeros(6),
-                    np.zeros(6), np.zeros(6), np.zeros(n_state - 12), load_work(n_lines))
+                    np.zeros(6), np.zeros(6), np.zeros(n_state - 12), load_work(n_lines, n_strips))
 
 
 @njit(inline="always")
-def correct_step(n, dt, state, platform, work):
+def correct_step(n, dt, state, platform, work, predicted_points=False):
     """The rest of the ABM4 step n -> n + 1 of every loop, once ``work.y_pred`` holds the
     prediction and ``work.held`` the loads held over the step: loads at the prediction,
     corrector, loads at the correction, then the derivative history, the state and the
     radiation ring buffer advance. The states past the platform's 12 (the rotor speed)
-    take the derivatives ``work.rates``. Returns whether the mooring converged."""
+    take the derivatives ``work.rates``. ``predicted_points``: :func:`point_forces` of
+    the prediction is in ``work.loads`` already. Returns whether the mooring converged."""
     y, f_hist, vel_hist, hv, counters = state
     n_hist, head = counters[0], counters[1]
     y_pred, y_new, f_pred, f_new, held, force, _, rates, loads = work
-    ok = platform_loads(n + 1, y_pred, platform, held, hv, loads, force)
+    if predicted_points:
+        ok = loads.converged[0]
+    else:
+        ok = point_forces(n + 1, y_pred, platform.drag, platform.mooring, hv, loads)
+    sum_platform_loads(y_pred, platform, held, loads, force)
     _derivative(y_pred, force, platform.inv_mass, f_pred)
     for i in range(rates.size):
         f_pred[12 + i] = rates[i]
@@ -392,7 +429,7 @@ def platform_loop(first, last, dt, state, platform, external, work, records):
 def platform_initial_loads(y, platform, external, hv, force):
     """Loads at t = 0 (no radiation memory yet), for the first derivative. Returns
     (mooring converged, fairlead tensions)."""
-    work = LoadWork(np.empty((3, 3)), np.empty(6), np.zeros(platform.mooring[0].shape[0]))
+    work = load_work(platform.mooring[0].shape[0], platform.drag.coefficient.shape[0])
     held = np.zeros(6)
     exc = platform.excitation
     excitation_force(0.0, y[0], y[1], exc.omega, exc.kx, exc.ky, exc.phase, exc.coeff_re, exc.coeff_im,
@@ -425,7 +462,7 @@ class PlatformIntegrator:
                                        np.full((n + 1, 6), np.nan))
         self.states, self.tensions, self.loads = self.records  # what the loop fills in
         self.state = platform_state(self.y, model)
-        self.work = step_work(12, model.lines.n_lines)
+        self.work = step_work(12, model.lines.n_lines, model.strips.n_strips)
         force = np.zeros(6)
         ok, tension = platform_initial_loads(self.y, self.packed, self.external[0], self.state.hv, force)
         if not ok:

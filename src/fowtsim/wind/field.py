@@ -32,7 +32,10 @@ class WindFieldError(ModelError):
 class WindGrid(NamedTuple):
     """A full field as :func:`sample_field` reads it (built by :meth:`WindField.grid`)."""
 
-    u: np.ndarray      # (nt, nz, ny, 3) velocities u, v, w [m/s], float32 or float64, C order
+    flat: np.ndarray   # the velocities u[it, iz, iy, k] (k = u, v, w) [m/s] as one row: a C-order view
+    nt: int            # planes in time
+    nz: int            # heights
+    ny: int            # lateral points
     y0: float          # first lateral coordinate [m]
     inv_dy: float      # 1 / lateral spacing [1/m] (0 for a single column)
     z0: float          # first height [m]
@@ -124,8 +127,9 @@ class WindField:
 
     def grid(self) -> WindGrid:
         """The field as the compiled interpolation reads it."""
-        return WindGrid(self.u, float(self.y[0]), _inv_step(self.y), float(self.z[0]), _inv_step(self.z),
-                        1.0 / self.dt, float(self.propagation_speed), bool(self.periodic))
+        nt, nz, ny, _ = self.u.shape
+        return WindGrid(self.u.reshape(-1), nt, nz, ny, float(self.y[0]), _inv_step(self.y), float(self.z[0]),
+                        _inv_step(self.z), 1.0 / self.dt, float(self.propagation_speed), bool(self.periodic))
 
 
 def _inv_step(c: np.ndarray) -> float:
@@ -154,10 +158,10 @@ def sample_field(grid, t, xyz, out, work):
     Positions outside the grid are clamped to its edges; a periodic field wraps in time,
     a non-periodic one holds its first and last planes.
     """
-    u, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic = grid
+    # the field as one row, components adjacent, then y, z, time: a reshape here cost a
+    # call of numba's reshape helper per station and step
+    flat, nt, nz, ny, y0, inv_dy, z0, inv_dz, inv_dt, speed, periodic = grid
     offsets, weights = work
-    nt, nz, ny = u.shape[0], u.shape[1], u.shape[2]
-    flat = u.reshape(-1)  # C-contiguous: components adjacent, then y, z, time
     row = ny * 3
     plane = nz * row
     period = float(nt)
