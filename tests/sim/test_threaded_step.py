@@ -1,17 +1,16 @@
 """The threaded floating-turbine step (issue 15): the rotor's stations and the platform's
-held loads (radiation memory, wave excitation) share numba's threads, and the result is
-the one-thread run's bit for bit, whatever the share-out. Kind: regression against the
-one-thread path (the physics is checked elsewhere) and behaviour of the share-out."""
+loads at the prediction (radiation memory, wave excitation, the drag strips and the
+mooring lines) share numba's threads, and the result is the one-thread run's bit for bit,
+whatever thread takes which station. Kind: regression against the one-thread path (the
+physics is checked elsewhere) and behaviour of the claiming of stations."""
 
 from __future__ import annotations
-
-import platform as host
 
 import numba
 import numpy as np
 import pytest
 
-from fowtsim.sim.floating import rebalance
+from fowtsim._numerics import fetch_add, njit, prange, set_threads
 
 # the dynamic inflow reads the stations after they are solved, as the quasi-steady rotor does:
 # one of them keeps the test short (each is a compilation of the threaded loop)
@@ -21,7 +20,6 @@ needs_two = pytest.mark.skipif(int(numba.config.NUMBA_NUM_THREADS) < 2, reason="
 
 @needs_two
 def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15):
-    from fowtsim._numerics import set_threads
     from fowtsim.aero.dynamic_inflow import DynamicInflow
     from fowtsim.cases.control_study import control_schedule
     from fowtsim.control.strategies import PaperController, strategy
@@ -60,23 +58,32 @@ def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15):
         for name in one.data_vars:
             np.testing.assert_array_equal(one[name].values, two[name].values, err_msg=f"{inflow} {name}")
         assert float(one.PtfmPitch.std()) > 0.05  # the platform moved: the held loads mattered
-        first, *cycles = shares[inflow, 2]
-        assert 0 <= first <= 12
-        if host.machine() in ("x86_64", "AMD64"):
-            assert min(cycles) > 0  # each thread's share was timed
+        from_hub, from_tip = shares[inflow, 2]
+        assert from_hub + from_tip == 12 and from_hub >= 0 and from_tip >= 0
         assert shares[inflow, 1] is None
 
 
-def test_the_share_out_moves_one_station_towards_the_faster_thread():
-    cases = [([20, 1000, 500], 19),   # the first share (with the held loads) took longer: one station off it
-             ([20, 100, 500], 21),    # it was quicker: one more
-             ([20, 505, 500], 20),    # within half a station's time (500 / 30): left as it is
-             ([0, 1000, 500], 0),     # never below none
-             ([50, 10, 500], 50)]     # nor above all
-    for balance, first in cases:
-        b = np.array(balance, np.int64)
-        rebalance(b, 50, 2)
-        assert b[0] == first, (balance, b[0])
-    b = np.array([7, 100], np.int64)
-    rebalance(b, 50, 1)  # one thread: nothing to share
-    assert b[0] == 7
+@njit(parallel=True)
+def _claim_all(n, packets, counters, owner):
+    # the claiming of stations_beside_held_loads, with work in place of a station
+    for packet in prange(packets):
+        while fetch_add(counters, 0, 1) < n:
+            k = fetch_add(counters, 1, 1)
+            acc = 0.0
+            for j in range(500):
+                acc += np.sqrt(j + k)
+            owner[k] = packet if acc > 0.0 else -2
+
+
+@needs_two
+def test_threads_claim_each_station_once():
+    set_threads(2)
+    try:
+        for _ in range(3):
+            counters = np.zeros(2, np.int64)
+            owner = np.full(20000, -1)
+            _claim_all(owner.size, 2, counters, owner)
+            assert (owner >= 0).all()  # every one claimed, and none twice (each claim a new k)
+            assert counters[1] == owner.size and counters[0] == owner.size + 2  # one last claim each: refused
+    finally:
+        set_threads(1)

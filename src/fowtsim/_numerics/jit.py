@@ -107,6 +107,30 @@ def _cycle_counter_typing(typingctx):
 cycle_counter = numba.extending.intrinsic(_cycle_counter_typing)
 
 
+def _fetch_add_typing(typingctx, counters, index, value):
+    from numba.core import cgutils
+
+    if not (isinstance(counters, numba.types.Array) and counters.dtype == numba.types.int64
+            and isinstance(index, numba.types.Integer) and isinstance(value, numba.types.Integer)):
+        return None
+
+    def codegen(context, builder, signature, args):
+        array_type, index_type, value_type = signature.args
+        array = context.make_array(array_type)(context, builder, args[0])
+        at = context.cast(builder, args[1], index_type, numba.types.intp)
+        ptr = cgutils.get_item_pointer(context, builder, array_type, array, [at], wraparound=False)
+        add = context.cast(builder, args[2], value_type, numba.types.int64)
+        return builder.atomic_rmw("add", ptr, add, "seq_cst")
+
+    return numba.types.int64(counters, index, value), codegen
+
+
+# counters[index] += value as one indivisible step, returning the value before it: the
+# threads of a parallel region claim work from a shared counter with it (compiled code
+# only; an LLVM atomicrmw, no bounds check: index must lie in counters)
+fetch_add = numba.extending.intrinsic(_fetch_add_typing)
+
+
 def dispatch_on_first(stub: Callable, implementations: dict[type, Callable], inline: str = "never") -> Callable:
     """Make ``stub`` callable from compiled code, with the implementation chosen when the
     caller is compiled by the NamedTuple class of its first argument (a model choice made

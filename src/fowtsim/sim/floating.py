@@ -33,7 +33,7 @@ from typing import NamedTuple
 import numpy as np
 import xarray as xr
 
-from fowtsim._numerics import cycle_counter, dispatch_on_first, njit, prange
+from fowtsim._numerics import dispatch_on_first, fetch_add, njit, prange
 from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY, inflow_tau1
 from fowtsim.aero.rotor import (DiskArrays, ParallelDiskArrays, RotorDisk, disk_loads_solved, solve_one_station,
                                station_load_terms)
@@ -95,64 +95,47 @@ def floating_rotor(t, y, pitch, torque, scale, warm, rotor, gear, rotor_force):
 @njit(parallel=True)
 def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz, sector_vel, rot, wind_in, offsets,
                                weights, wind, omega, pitch, disk, memory, t, step, y_pred, rad, exc, vel_hist, head,
-                               held, drag, mooring, hv, loads, balance, terms):
+                               held, drag, mooring, hv, loads, claims, terms):
     """The rotor's stations (their sector points posed, :func:`fowtsim.sim.rotor.pose_points`
     at pose q and rates v, their wind, :func:`fowtsim.sim.rotor.station_inflow`, then their
     warm BEMT and, with ``terms``, their load terms, :func:`fowtsim.aero.rotor.station_load_terms`)
     and the platform's loads that need only the prediction ``y_pred`` (the hydrodynamic
     held loads, :func:`hydro_held_loads`, into ``held``; the drag strips' and the mooring
     lines' forces, :func:`fowtsim.sim.platform.point_forces`, into ``loads``, the lines
-    warm from ``hv``) on the disk's threads at once, one share each; returns the residual
-    evaluations. Each station writes only its own points, rows and scratch slab and the
-    platform's part only ``held``, ``hv`` and ``loads``: the same numbers whichever thread
-    computes them. The first share is the platform's part and ``balance[0]`` stations, the others split the rest; each share's time
-    (``balance[1:]``, processor cycles) moves a station between the first share and the others
-    when they differ by more than half a station's (:func:`rebalance`), so the share-out
-    follows the case and the host (measured: the held loads cost about as much as 16
-    stations in the loop, several times what they cost alone). The times run from the
-    region's start, so a thread that wakes late takes fewer stations."""
+    warm from ``hv``) on the disk's threads at once; returns the residual evaluations. Each
+    station writes only its own points, rows and scratch slab and the platform's part only
+    ``held``, ``hv`` and ``loads``: the same numbers whichever thread computes them.
+
+    The first thread makes the platform's part, then takes stations from the hub up; the
+    others take them from the tip down. A thread claims each station as it becomes free
+    (``claims[0]``, the stations claimed, counted up by :func:`fowtsim._numerics.fetch_add`;
+    ``claims[1]``, those taken from the tip), so no thread waits for another longer than one
+    station, whatever the case, the host or a thread's late start, and a thread keeps
+    nearly the same stations (and their memory in its cache) from step to step. Claiming
+    replaced a share-out moved one station a step from the threads' timed cycles: the
+    thread that finished first waited at the region's end for 5 % of the step (2026-12-22)."""
     n_r = disk.r.shape[0]
     n_t = disk.e_t.shape[0]
-    packets = disk.threads
-    first = balance[0]
+    claims[0] = 0
+    claims[1] = 0
     n_eval = 0
-    start = cycle_counter()  # one clock for all: a thread that wakes late counts its delay
-    for packet in prange(packets):
+    for packet in prange(disk.threads):
         if packet == 0:
             hydro_held_loads(t, step, y_pred, rad, exc, vel_hist, head, held)
             loads.converged[0] = point_forces(step, y_pred, drag, mooring, hv, loads)
-            lo, hi = 0, first
-        else:
-            rest = n_r - first
-            lo = first + rest * (packet - 1) // (packets - 1)
-            hi = first + rest * packet // (packets - 1)
-        for i in range(lo, hi):
+        from_hub = 0
+        while fetch_add(claims, 0, 1) < n_r:
+            if packet == 0:
+                i = from_hub
+                from_hub += 1
+            else:
+                i = n_r - 1 - fetch_add(claims, 1, 1)
             pose_points(i * n_t, (i + 1) * n_t, q, v, body_points, platform_rot, sector_xyz, sector_vel)
             station_inflow(i, t, grid, sector_xyz, sector_vel, rot, wind_in, offsets, weights, wind)
             n_eval += solve_one_station(i, i, wind, omega, pitch, disk, memory, True)
             if terms:
                 station_load_terms(i, disk, memory.sectors, memory.work[i, :6])
-        balance[1 + packet] = cycle_counter() - start
-    rebalance(balance, n_r, packets)
     return n_eval
-
-
-@njit
-def rebalance(balance, n_stations, packets):
-    """One station to or from the first share of :func:`stations_beside_held_loads` when
-    its time differs from the mean of the others by more than half a station's."""
-    if packets < 2:
-        return
-    first = balance[0]
-    others = 0.0
-    for p in range(1, packets):
-        others += balance[1 + p]
-    mean = others / (packets - 1)
-    station = mean / max((n_stations - first) / (packets - 1), 1.0)
-    if balance[1] > mean + 0.5 * station and first > 0:
-        balance[0] = first - 1
-    elif balance[1] < mean - 0.5 * station and first < n_stations:
-        balance[0] = first + 1
 
 
 def rotor_and_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
@@ -191,7 +174,7 @@ def _rotor_beside_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor,
                                         sample.weights, work.wind_shaft, omega, pitch, disk, rotor.memory, t, step,
                                         y_pred, platform.radiation, platform.excitation, state.vel_hist,
                                         state.counters[1], held, platform.drag, platform.mooring, state.hv, loads,
-                                        work.balance, terms)
+                                        work.claims, terms)
     hh, ra = hub_wind_and_disk_average(t, rotor)
     disk_loads_solved(t, work.wind_shaft, omega, pitch, disk, rotor.memory, rotor.inflow, rotor.airfoil, True,
                       work.hub, solved, terms)
@@ -385,7 +368,7 @@ class FloatingTurbine:
         self.rotor = RotorOnPlatform(self.turbine, self.disk, self.wind)
         self.apex_body = self.rotor.apex_body
         self.ramp = wave_ramp_factor(np.arange(self.platform.n_steps + 1) * self.platform.dt, self.thrust_ramp)
-        self.last_share_out = None  # set by run(): a threaded disk's share-out of its last step
+        self.last_share_out = None  # set by run() on a threaded disk: (first thread's, others') stations, last step
 
     # -- set-up ------------------------------------------------------------------------
     def rotor_loads_at(self, q: np.ndarray, rotor_speed: float, pitch: float, torque: float) -> np.ndarray:
@@ -453,8 +436,7 @@ class FloatingTurbine:
         model = self.platform
         run, meta = self.prepare(rotor_speed, pitch, torque, q0, v0, external_force, meta)
         rec = run.records
-        # first thread's stations, each thread's cycles (stations_beside_held_loads); None on one thread
-        self.last_share_out = run.rotor.work.balance if self.disk.threads > 1 else None
+        self.last_share_out = None
         try:
             if model.mooring_model != "moordyn" and compiled_controller(self.controller):
                 self._initial(run, pitch, torque)
@@ -464,6 +446,9 @@ class FloatingTurbine:
         except SimulationUnstable as exc:
             exc.partial = self._dataset(rec, exc.step, meta)
             raise
+        if self.disk.threads > 1:  # stations of the first thread (hub up) and of the others (tip down)
+            from_tip = int(run.rotor.work.claims[1])
+            self.last_share_out = (self.disk.n_radial - from_tip, from_tip)
         meta["wall_time_s"] = round(_time.perf_counter() - started, 3)
         return self._dataset(rec, done, meta)
 

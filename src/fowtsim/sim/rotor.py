@@ -64,9 +64,9 @@ class RotorWork(NamedTuple):
     hub: np.ndarray           # (6,) hub loads Fx, Fy, Fz, Mx, My, Mz, shaft frame, about the apex [N, N m]
     azimuth: np.ndarray       # (3,) rotor azimuth of blade 1 [rad], the time [s] and rotor speed [rad/s] it was set at
     root: np.ndarray          # (6,) aerodynamic root moments in-plane, out-of-plane of blades 1-3 [N m]
-    # (threads + 1,) a threaded turbine step's share-out: the stations of the first thread
-    # (which also has the platform's held loads), then each thread's cycles in the last step
-    balance: np.ndarray
+    # (2,) int64: a threaded turbine step's claims of stations, all and those from the tip
+    # (fowtsim.sim.floating.stations_beside_held_loads)
+    claims: np.ndarray
 
 
 class RotorArrays(NamedTuple):
@@ -102,8 +102,7 @@ def rotor_arrays(disk: RotorDisk, wind: WindField, shaft_body: np.ndarray, apex_
                                  np.empty((3, 3)))
     work = RotorWork(np.empty((n_pts, 3)), sample_work(n_pts), np.empty((1, 3)), sample_work(1),
                      np.empty((disk.n_radial, disk.n_azimuth, 3)), np.zeros(6), np.zeros(3), np.full(6, np.nan),
-                     np.zeros(disk.threads + 1, np.int64))
-    work.balance[0] = disk.n_radial // disk.threads
+                     np.zeros(2, np.int64))
     return RotorArrays(wind.grid(), disk.arrays(), BemtState.empty(disk).memory(), disk.inflow_state(),
                        disk.airfoil_state(), geometry, kinematics, work)
 
