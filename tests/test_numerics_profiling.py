@@ -22,3 +22,30 @@ def test_a_kernel_compiled_here_is_named(tmp_path):
     assert start == compiled.library.get_pointer_to_function(compiled.fndesc.llvm_func_name)
     assert 0 < size <= 0x100000
     assert all(int(a, 16) < int(b, 16) for (a, _, _), (b, _, _) in zip(rows, rows[1:]))  # in address order
+
+
+def test_the_cycle_counter_counts_a_compiled_loop():
+    """``cycle_counter`` (the phase timings of docs/developer.md read it between a kernel's
+    parts): later reads are larger, by more across more work (x86's time-stamp counter)."""
+    import platform
+
+    import pytest
+
+    from fowtsim._numerics import cycle_counter
+
+    if platform.machine() not in ("x86_64", "AMD64"):
+        pytest.skip("LLVM's readcyclecounter reads 0 where the target has no counter")
+
+    @njit(cache=False)
+    def _timed(n):
+        start = cycle_counter()
+        acc = 0.0
+        for k in range(n):
+            acc += (k % 7) ** 0.5
+        middle = cycle_counter()
+        for k in range(10 * n):
+            acc += (k % 7) ** 0.5
+        return middle - start, cycle_counter() - middle, acc
+
+    short, long, _ = _timed(100_000)
+    assert 0 < short < long
