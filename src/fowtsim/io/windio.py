@@ -37,11 +37,12 @@ PARSE_CACHE_VERSION = 1
 
 
 def read_windio_yaml(path: str | Path) -> dict:
-    """The windIO file as a plain dict (windIO's own YAML loader), checked against windIO's
-    turbine schema. Parsed once per process while the file is unchanged (its size and
-    modification time), and kept on disk across processes (:func:`_cached_parse`): ruamel
-    takes about 2 s for the IEA 15 MW file and as long again for windIO's schema, which
-    every run and every worker of a sweep would otherwise pay. Each call gets its own copy."""
+    """The windIO file as a plain dict (the document windIO's own YAML reader gives, read by
+    libyaml: :mod:`fowtsim.io.yaml12`), checked against windIO's turbine schema. Parsed
+    once per process while the file is unchanged (its size and modification time), and
+    kept on disk across processes (:func:`_cached_parse`): the parse and the check take
+    0.7-1 s for the IEA 15 MW file (ruamel's pure-Python read took 2 s), which every run
+    and every worker of a sweep would otherwise pay. Each call gets its own copy."""
     p = require_file(path, "windIO turbine file")
     st = p.stat()
     return copy.deepcopy(_parsed_windio(str(p.resolve()), st.st_size, st.st_mtime_ns))
