@@ -109,8 +109,10 @@ def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz
     The first thread makes the platform's part, then takes stations from the hub up; the
     others take them from the tip down. A thread claims each station as it becomes free
     (``claims[0]``, the stations claimed, counted up by :func:`fowtsim._numerics.fetch_add`;
-    ``claims[1]``, those taken from the tip), so no thread waits for another longer than one
-    station, whatever the case, the host or a thread's late start, and a thread keeps
+    ``claims[1]``, those taken from the tip), so at the region's end no thread waits for
+    another longer than one station (unless the platform's part outlasts all the other
+    threads' stations, which takes many threads), whatever the case, the host or a thread's
+    late start, and a thread keeps
     nearly the same stations (and their memory in its cache) from step to step. Claiming
     replaced a share-out moved one station a step from the threads' timed cycles: the
     thread that finished first waited at the region's end for 5 % of the step (2026-12-22)."""
