@@ -10,7 +10,8 @@ import pytest
 
 from fowtsim.hydro.excitation import ExcitationComponents, excitation_force
 from fowtsim.hydro.hydrostatics import gravity_stiffness
-from fowtsim.hydro.morison import DragStrips, morison_drag_force
+from fowtsim._numerics.wrench import add_forces
+from fowtsim.hydro.morison import DragStrips, morison_strip_forces
 from fowtsim.hydro.radiation import added_mass_from_kernel, retardation_kernel
 from fowtsim.sim.drivers import static_loads
 from fowtsim.sim.platform import PlatformModel
@@ -72,8 +73,10 @@ def test_morison_drag_of_a_platform_moving_in_still_water(volturn):
         v = np.zeros(6)
         v[dof] = speed
         out = np.zeros(6)
-        morison_drag_force(np.zeros(6), v, np.eye(3), strips.position, strips.axis, strips.section_a,
-                           strips.section_b, strips.coefficient, np.zeros((strips.n_strips, 3)), out)
+        points = np.empty((strips.n_strips, 6))
+        morison_strip_forces(np.zeros(6), v, np.eye(3), strips.position, strips.axis, strips.section_a,
+                             strips.section_b, strips.coefficient, np.zeros((strips.n_strips, 3)), points)
+        add_forces(points, out)  # as the loop's sum_platform_loads adds them
         if dof == 0:
             columns = 0.5 * rho * cd * 20.0 * (10.0 + 3 * 12.5) * speed**2
             pontoons = 2 * 0.5 * rho * cd * 7.0 * length * speed**2 * np.sin(np.pi / 3) ** 3

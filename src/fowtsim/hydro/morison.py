@@ -18,7 +18,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from fowtsim._numerics import njit
-from fowtsim._numerics.wrench import add_force
 from fowtsim.model.platform import Member
 
 
@@ -85,23 +84,13 @@ def _rotate(rot, v, k):
 
 
 @njit
-def morison_drag_force(q, v, rot, position, axis, section_a, section_b, coefficient, wave_velocity, out):
-    """Add the strip drag and its moment about the reference point to ``out`` (6,).
+def morison_strip_forces(q, v, rot, position, axis, section_a, section_b, coefficient, wave_velocity, strips):
+    """Each strip's drag and the strip's centre, ``strips[s] = (rx, ry, rz, fx, fy, fz)``
+    (n_strips, 6), for :func:`fowtsim._numerics.wrench.add_forces` to add to a load (6,).
 
     ``wave_velocity`` (n_strips, 3) holds the particle velocity at each strip for the
     current time; angular velocity is taken as the rotation rates (small angles).
     """
-    for s in range(coefficient.shape[0]):
-        rx, ry, rz, fx, fy, fz = _strip_force(s, v, rot, position, axis, section_a, section_b, coefficient,
-                                              wave_velocity)
-        add_force(out, rx, ry, rz, fx, fy, fz)
-
-
-@njit
-def morison_strip_forces(q, v, rot, position, axis, section_a, section_b, coefficient, wave_velocity, strips):
-    """Each strip's drag as :func:`morison_drag_force` makes it, with the strip's centre:
-    ``strips[s] = (rx, ry, rz, fx, fy, fz)`` (n_strips, 6), for
-    :func:`fowtsim._numerics.wrench.add_forces` to sum (the same sums bit for bit)."""
     for s in range(coefficient.shape[0]):
         strips[s, 0], strips[s, 1], strips[s, 2], strips[s, 3], strips[s, 4], strips[s, 5] = _strip_force(
             s, v, rot, position, axis, section_a, section_b, coefficient, wave_velocity)
