@@ -131,6 +131,53 @@ def _fetch_add_typing(typingctx, counters, index, value):
 fetch_add = numba.extending.intrinsic(_fetch_add_typing)
 
 
+def _holds_array(ty) -> bool:
+    if isinstance(ty, numba.types.Array):
+        return True
+    return isinstance(ty, numba.types.BaseTuple) and any(_holds_array(t) for t in ty.types)
+
+
+def _without_owner(context, builder, ty, value):
+    """``value`` with the owner (numba's meminfo, and the Python parent) of every array in
+    it, nested tuples included, set to null; data, shape and strides unchanged."""
+    from numba.core import cgutils
+
+    if not _holds_array(ty):
+        return value
+    if isinstance(ty, numba.types.Array):
+        array = context.make_array(ty)(context, builder, value)
+        array.meminfo = cgutils.get_null_value(array.meminfo.type)
+        array.parent = cgutils.get_null_value(array.parent.type)
+        return array._getvalue()
+    for i, member in enumerate(ty.types):
+        if _holds_array(member):
+            item = _without_owner(context, builder, member, builder.extract_value(value, i))
+            value = builder.insert_value(value, item, i)
+    return value
+
+
+def _borrowed_typing(typingctx, value):
+    def codegen(context, builder, signature, args):
+        out = _without_owner(context, builder, signature.args[0], args[0])
+        # a call's result is a new reference: members that keep an owner (none of the
+        # arrays) are counted once more, as the caller will count them down
+        context.nrt.incref(builder, signature.return_type, out)
+        return out
+
+    return value(value), codegen
+
+
+# An array, or a (named) tuple of arrays and other members, whose arrays no longer own
+# their memory: the same data, shape and strides with a null meminfo (any other value comes
+# back as it is). numba counts an array's owner up and down (an atomic add, `lock xadd` on
+# x86, through a call) wherever a value holding it is bound, a struct of arrays member by
+# member: some 3600 times a step of the coupled loop. For a null owner a count is a test
+# and a return. Only for compiled code that runs while the original is alive (a time
+# loop's arguments, held by its Python caller for the call); a borrowed array must not be
+# returned, kept beyond the call or boxed.
+borrowed = numba.extending.intrinsic(_borrowed_typing)
+
+
 def dispatch_on_first(stub: Callable, implementations: dict[type, Callable], inline: str = "never") -> Callable:
     """Make ``stub`` callable from compiled code, with the implementation chosen when the
     caller is compiled by the NamedTuple class of its first argument (a model choice made

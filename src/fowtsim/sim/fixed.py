@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from fowtsim._numerics import njit
+from fowtsim._numerics import borrowed, njit
 from fowtsim.aero.dynamic_inflow import inflow_tau1
 from fowtsim.aero.rotor import RotorDisk
 from fowtsim.aero.steady import shaft_to_inertial
@@ -41,6 +41,7 @@ def fixed_loop(n_steps, dt, omega0, drive, hub_signal_weight, rotor, controller,
     recorded and the status (0: all ran; else the reason it stopped: 3 the rotor ran away
     or its loads are not finite, 4 the controller failed, 5 it commanded a non-finite pitch
     or torque, caught at the step it appears; :data:`fowtsim.sim.state.LOOP_STATUS`)."""
+    rotor, controller, out = borrowed(rotor), borrowed(controller), borrowed(out)  # no reference counts
     inertia, gear, efficiency = drive
     cmd = np.zeros(4)
     omega = omega0

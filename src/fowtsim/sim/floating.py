@@ -33,7 +33,7 @@ from typing import NamedTuple
 import numpy as np
 import xarray as xr
 
-from fowtsim._numerics import dispatch_on_first, fetch_add, njit, prange
+from fowtsim._numerics import borrowed, dispatch_on_first, fetch_add, njit, prange
 from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY, inflow_tau1
 from fowtsim.aero.rotor import (DiskArrays, ParallelDiskArrays, RotorDisk, disk_loads_solved, solve_one_station,
                                station_load_terms)
@@ -238,6 +238,10 @@ def floating_loop(first, last, dt, state, forcing, platform, rotor, drive, work,
     :class:`ControllerArrays` or ROSCO's :class:`RoscoArrays`: see :mod:`fowtsim.sim.control`).
     Returns (steps done, status); status 4: the controller failed, 5: it commanded a
     non-finite pitch or torque."""
+    # the caller holds the arrays for the call: the step's bindings of them (some 3600 a
+    # step) then cost no atomic reference counts
+    state, forcing, platform, rotor = borrowed(state), borrowed(forcing), borrowed(platform), borrowed(rotor)
+    work, rec, controller = borrowed(work), borrowed(rec), borrowed(controller)
     cmd = np.zeros(4)
     y, f_hist = state.y, state.f_hist
     apex_height = rotor.geometry.apex_body[2]
@@ -536,6 +540,8 @@ def imposed_motion_loop(n_steps, dt, q_series, v_series, omega0, rotor, drive, c
     (q, v (n_steps + 1, 6) at every step): Eq. (9) by Adams-Bashforth 2, the BEMT once per
     step, as in the bottom-fixed loop. Records the rotor channels and the rotor's loads on
     the platform. Returns the number of steps recorded."""
+    q_series, v_series, rotor, controller = borrowed(q_series), borrowed(v_series), borrowed(rotor), borrowed(controller)
+    rec_rotor, rec_force = borrowed(rec_rotor), borrowed(rec_force)  # no reference counts
     inertia, gear, efficiency = drive
     cstate = controller.state
     hub = rotor.work.hub

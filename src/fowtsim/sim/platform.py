@@ -18,7 +18,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fowtsim._numerics import njit, rotation_xyz
+from fowtsim._numerics import borrowed, njit, rotation_xyz
 from fowtsim._numerics.wrench import add_forces
 from fowtsim.errors import ModelError, SimulationError
 from fowtsim.model.choices import DOF_NAMES
@@ -403,6 +403,8 @@ def platform_loop(first, last, dt, state, platform, external, work, records):
     done, status) with status 0 ok, 1 non-finite or runaway state, 2 mooring failure;
     ``state`` (:class:`PlatformState`) is updated; ``work`` is a :class:`StepWork` for
     12 states."""
+    state, platform, external = borrowed(state), borrowed(platform), borrowed(external)  # no reference counts
+    work, records = borrowed(work), borrowed(records)
     y, f_hist, vel_hist = state.y, state.f_hist, state.vel_hist
     counters = state.counters
     tension, force = work.loads.tension, work.force
