@@ -124,3 +124,16 @@ def test_loss_factor_against_prandtl():
         want = np.maximum(exact(C.ravel(), S.ravel()) * exact(c_hub, S.ravel()), 1e-12)
         assert np.all(np.isfinite(got))
         assert np.max(np.abs(got - want)) < 2e-8
+
+
+def test_warm_start_rotation_series_against_arcsin():
+    """The warm start's rotation to the predicted inflow angle (a series, in place of atan2,
+    up to _SMALL_ROTATION rad) is within one unit in the last place of numpy's arcsin; the
+    first term it omits is below 1.1e-19 of the angle."""
+    x = np.concatenate([np.linspace(-bemt._SMALL_ROTATION, bemt._SMALL_ROTATION, 4001),
+                        np.geomspace(1e-12, bemt._SMALL_ROTATION, 500)])
+    got = np.array([bemt._asin_small(float(v)) for v in x])
+    want = np.arcsin(x)
+    assert np.all(np.abs(got - want) <= np.spacing(np.abs(want)))
+    omitted = 429.0 / 30720.0 * bemt._SMALL_ROTATION ** 14  # the x**15 term over x
+    assert omitted < 1.1e-19

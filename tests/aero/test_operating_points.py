@@ -40,6 +40,10 @@ def test_regions(points):
         assert abs(p.rotor_speed / RPM - 7.56) < 1e-3
         assert abs(p.electrical_power - 15e6) / 15e6 < 1e-3
         assert abs(p.generator_torque - 19.7868e6) / 19.7868e6 < 1e-3
+        # the generator holds rated torque; the aerodynamic torque matches it to the pitch
+        # root's tolerance, on either side (a run started from the point stays in limits)
+        assert p.generator_torque <= p.aero_torque and p.generator_torque <= 19786800.0
+        assert abs(p.aero_torque / 19786800.0 - 1.0) < 1e-7
 
 
 def test_pitch_rises_with_wind_above_rated(points):

@@ -35,6 +35,21 @@ no recording matched it: against the AVX2 recording the fixed case moved by up t
 of range (RootMyc3), the two coupled cases by 1.8e-7 and 4.6e-7, the platform case by
 8.5e-10, the BEMT's iteration counts again deciding where last bits grow.
 
+Re-recorded 2026-12-22 on the AMD EPYC host without AVX-512 (family 25 model 1; the
+2026-12-20 recording still matched it wholly) for two changes of the warm BEMT solve
+(fowtsim.aero.bemt): an iterate is also accepted when the secant's next step, its estimate of
+the distance to the root, is below 1e-9 rad (3.14 residual evaluations a sector against 3.34,
+the same closeness to Brent's roots), and the warm start's rotation to the predicted angle is
+a series up to 0.06 rad in place of atan2 (within one unit in the last place). The
+channels moved by at most 7.3e-7 of range in the fixed case (RootMxc2; median 2.4e-8),
+2.0e-6 and 5.3e-7 in the two coupled cases (RootMxc1, PtfmRVxi; medians 9.4e-8, 6.6e-8),
+as last-bit differences grow over 150 s of the coupled loop; the platform case is
+unchanged. With them the steady schedule's generator torque above rated became the rated
+torque wherever the aerodynamic torque of the solved pitch exceeded it by its root's
+tolerance (fowtsim.aero.operating_points): a further 2.3e-9 of range (fig13 case) and
+5.2e-10 (fixed case). The AVX-512 recording of 2026-12-21 went with it: it recorded the earlier
+iteration, and no host with AVX-512 was here to record the new one.
+
 The turbulent case runs with ``wind.period: exact`` since 2026-12-21 (the turbulence
 generator's version 2 rounds the period up to a fast FFT length by default, another
 realization): this guards the coupling, not the generator, and the exact period keeps

@@ -21,10 +21,18 @@ Zero axial inflow, zero rotation, reversed flow and the propeller-brake state ta
 special branches of Ning's method, so every input gives finite loads.
 
 Convergence. The paper converges a and a' to 1e-6. Brent brackets phi to ``PHI_TOL`` =
-1e-10 rad (or the residual to 1e-12). The warm secant iteration stops when its step
-falls below ``SECANT_STEP_TOL`` = 1e-6 rad: the secant method converges superlinearly,
-so the point that step reaches is within about 1e-9 rad of the root; with da/dphi of
-O(10), a and a' are then within about 1e-8 (the tests check 1e-6 against a cold solve).
+1e-10 rad (or the residual to 1e-12). The warm secant iteration accepts an iterate when
+the step that reached it was below ``SECANT_STEP_TOL`` = 1e-6 rad (the secant method
+converges superlinearly, so that point is within about 1e-9 rad of the root), or when the
+step that would follow it, the secant's estimate of the iterate's distance to the root, is
+below ``SECANT_ERROR_TOL`` = 1e-9 rad: the same closeness, without the evaluation the first
+test would spend to confirm it. Measured along ``bench_bemt.py``'s coupled-like sequence
+(600 steps, 50 x 36 sectors) against Brent's solves, with and without the second test: phi
+within 6.4e-8 rad and a, a' within 1.8e-8 in both, the hub loads within 1.8e-9 and 1.3e-9
+of each component's largest value, 3.14 and 3.34 residual evaluations a sector (the tests
+check 1e-6 against a cold solve). An error bound of 1e-7 rad would take 2.74 evaluations
+(hub loads within 2.0e-7); it is not the default, the dynamic inflow's check that its
+zero-time-constant limit is the quasi-steady rotor to 1e-8 holds only to 2.2e-7 with it.
 
 Warm start. The previous root, moved by the change of the inflow at frozen induction
 (phi = atan2(Vx (1 - a), Vy (1 + a')) with the previous a, a'), starts a Newton step on
@@ -49,6 +57,7 @@ from fowtsim._numerics.division import divide_by, reciprocal_pair
 
 PHI_TOL = 1e-10
 SECANT_STEP_TOL = 1e-6
+SECANT_ERROR_TOL = 1e-9
 RESIDUAL_TOL = 1e-12
 _ACCEPT_RESIDUAL = 1e-7
 _MAX_SECANT = 8
@@ -76,6 +85,7 @@ N_OUT = 12
  _W_ALPHA, _W_CN, _W_CT, _W_F, _W_R1, _W_A, _W_AP, _W_SLOPE1, _W_NEXT) = range(19)
 N_WORK = 19
 _SMALL_STEP = 0.01  # rad: below it the warm steps update sin/cos by _rotate_small
+_SMALL_ROTATION = 0.06  # rad: below it the warm start rotates by _asin_small
 # 1/6, 1/12, 1/20, 1/30, 1/42 each as two doubles (fowtsim._numerics.division)
 (_H6, _L6), (_H12, _L12), (_H20, _L20), (_H30, _L30), (_H42, _L42) = (
     reciprocal_pair(y) for y in (6.0, 12.0, 20.0, 30.0, 42.0))
@@ -180,9 +190,13 @@ def _rotate_small(s0, c0, d):
 
 @njit(inline="always")
 def _asin_small(x):
-    """asin(x) for |x| <= _SMALL_STEP by its series (omitted terms below 3e-20)."""
+    """asin(x) for |x| <= _SMALL_ROTATION by its series to x**13 (the omitted terms are
+    below 1.1e-19 |x|): the warm start's rotation from the previous root to the predicted
+    inflow angle, which exceeds _SMALL_STEP in about half of a turbulent loop's sectors,
+    without a call to atan2."""
     x2 = x * x
-    return x * (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0))))
+    return x * (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (
+        35.0 / 1152.0 + x2 * (63.0 / 2816.0 + x2 * (231.0 / 13312.0)))))))
 
 
 @njit(inline="always")
@@ -289,7 +303,7 @@ def sector_at_induction(vx, vy, u, v, theta, polars, qs, out):
     # the filtered angle is near the quasi-steady one: a rotation of it, without atan2
     sd = sphi * qs[OUT_COS] - cphi * qs[OUT_SIN]
     cd = cphi * qs[OUT_COS] + sphi * qs[OUT_SIN]
-    if cd > 0.0 and abs(sd) <= _SMALL_STEP:
+    if cd > 0.0 and abs(sd) <= _SMALL_ROTATION:
         phi = qs[OUT_PHI] + _asin_small(sd)
     else:
         phi = math.atan2(ux, uy)
@@ -591,7 +605,7 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
                 # rotation; sin and cos of the prediction come with it, no trigonometry
                 sd = sp * c0_ - cp * s0_
                 cd = cp * c0_ + sp * s0_
-                if cd > 0.0 and abs(sd) <= _SMALL_STEP:
+                if cd > 0.0 and abs(sd) <= _SMALL_ROTATION:
                     pred = phi0 + _asin_small(sd)
                 else:
                     pred = math.atan2(ax, ay)
@@ -663,7 +677,10 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
                     status[j] = -1.0
                     continue
                 slope = work[_W_SLOPE1, j]
-                if abs(step) < SECANT_STEP_TOL or abs(res) < RESIDUAL_TOL:
+                # converged: the step that reached phi1 was small (so, superlinearly, phi1 is
+                # far closer), or the step that would follow it is, with phi1's residual small
+                if (abs(step) < SECANT_STEP_TOL or abs(res) < RESIDUAL_TOL
+                        or (abs(work[_W_NEXT, j]) < SECANT_ERROR_TOL and abs(res) <= _ACCEPT_RESIDUAL)):
                     if abs(res) > _ACCEPT_RESIDUAL:
                         status[j] = -1.0
                         continue

@@ -176,10 +176,14 @@ class OperatingSchedule:
         rotor = self.turbine.rotor
         q = 0.5 * rotor.air_density * v**2 * rotor.swept_area
         eta = self.turbine.drivetrain.generator_efficiency
+        # above rated the generator holds rated torque and the pitch (or the speed) was solved
+        # for the aerodynamic torque to match it, to the root's tolerance: the aerodynamic
+        # torque may lie a few 1e-9 above rated, the generator's never does
+        generator_torque = min(base.torque, self.tau_rated) if region == "3" else base.torque
         return OperatingPoint(
             wind_speed=float(v), region=region, rotor_speed=float(omega), pitch=float(pitch),
             tsr=float(omega * self.tip_radius / v), aero_torque=base.torque, thrust=base.thrust,
-            aero_power=base.power, electrical_power=eta * base.power, generator_torque=base.torque,
+            aero_power=base.power, electrical_power=eta * base.power, generator_torque=generator_torque,
             cp=base.power / (q * v), ct=base.thrust / q,
             dtau_domega=dtau_dw, dtau_dbeta=dtau_db, dtau_dv=dtau_dv,
             dthrust_domega=dthr_dw, dthrust_dbeta=dthr_db, dthrust_dv=dthr_dv,
