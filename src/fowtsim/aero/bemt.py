@@ -82,8 +82,8 @@ N_OUT = 12
 # sin, cos; the step and the candidate phi1, sin, cos; the candidate's evaluation; the
 # secant slope through it and the step that would follow it.
 (_W_PHI, _W_RES, _W_SLOPE, _W_STATUS, _W_SIN, _W_COS, _W_STEP, _W_PHI1, _W_SIN1, _W_COS1,
- _W_ALPHA, _W_CN, _W_CT, _W_F, _W_R1, _W_A, _W_AP, _W_SLOPE1, _W_NEXT) = range(19)
-N_WORK = 19
+ _W_ALPHA, _W_CN, _W_CT, _W_F, _W_R1, _W_A, _W_AP, _W_SLOPE1, _W_NEXT, _W_DONE) = range(20)
+N_WORK = 20
 _SMALL_STEP = 0.01  # rad: below it the warm steps update sin/cos by _rotate_small
 _SMALL_ROTATION = 0.06  # rad: below it the warm start rotates by _asin_small
 # 1/6, 1/12, 1/20, 1/30, 1/42 each as two doubles (fowtsim._numerics.division)
@@ -500,11 +500,17 @@ def _secant_rows(work, n):
     step from the candidate, for every sector at once (the two divisions of a secant
     step, vectorised; the same arithmetic as one sector's, so the same values)."""
     r_r, f_r, step_r = work[_W_R1], work[_W_RES], work[_W_STEP]
-    slope_r, next_r = work[_W_SLOPE1], work[_W_NEXT]
+    slope_r, next_r, done_r = work[_W_SLOPE1], work[_W_NEXT], work[_W_DONE]
     for j in range(n):
-        slope = (r_r[j] - f_r[j]) / step_r[j]
+        r = r_r[j]
+        step = step_r[j]
+        slope = (r - f_r[j]) / step
+        nxt = -r / slope
         slope_r[j] = slope
-        next_r[j] = -r_r[j] / slope
+        next_r[j] = nxt
+        done = (abs(step) < SECANT_STEP_TOL) | (abs(r) < RESIDUAL_TOL) | (
+            (abs(nxt) < SECANT_ERROR_TOL) & (abs(r) <= _ACCEPT_RESIDUAL))
+        done_r[j] = 1.0 if done else 0.0
 
 
 @njit(inline="always")
@@ -679,8 +685,7 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
                 slope = work[_W_SLOPE1, j]
                 # converged: the step that reached phi1 was small (so, superlinearly, phi1 is
                 # far closer), or the step that would follow it is, with phi1's residual small
-                if (abs(step) < SECANT_STEP_TOL or abs(res) < RESIDUAL_TOL
-                        or (abs(work[_W_NEXT, j]) < SECANT_ERROR_TOL and abs(res) <= _ACCEPT_RESIDUAL)):
+                if work[_W_DONE, j] != 0.0:
                     if abs(res) > _ACCEPT_RESIDUAL:
                         status[j] = -1.0
                         continue
