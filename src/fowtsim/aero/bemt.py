@@ -80,7 +80,7 @@ N_OUT = 12
 # the compiler vectorises them (the table look-ups stay in a scalar pass before them).
 # State of the iterate: phi, residual, slope, status (0 iterating, 1 converged, -1 cold),
 # sin, cos; the step and the candidate phi1, sin, cos; the candidate's evaluation; the
-# secant slope through it and the step that would follow it.
+# secant slope through it, the step that would follow it and whether it is accepted.
 (_W_PHI, _W_RES, _W_SLOPE, _W_STATUS, _W_SIN, _W_COS, _W_STEP, _W_PHI1, _W_SIN1, _W_COS1,
  _W_ALPHA, _W_CN, _W_CT, _W_F, _W_R1, _W_A, _W_AP, _W_SLOPE1, _W_NEXT, _W_DONE) = range(20)
 N_WORK = 20
@@ -496,9 +496,12 @@ def _momentum_rows(work, row_phi, row_sin, row_cos, vx, vy, sigma_p):
 
 @njit(inline="always")
 def _secant_rows(work, n):
-    """The secant slope through the previous iterate and the candidate, and the next
-    step from the candidate, for every sector at once (the two divisions of a secant
-    step, vectorised; the same arithmetic as one sector's, so the same values)."""
+    """The secant slope through the previous iterate and the candidate, the next step
+    from the candidate, and whether the candidate is accepted (row DONE, 1 or 0: the
+    convergence tests of the module docstring), for every sector at once (the two
+    divisions of a secant step and the tests, vectorised; the same arithmetic as one
+    sector's, so the same values; the tests made in the scalar update pass cost more
+    than the evaluations they saved)."""
     r_r, f_r, step_r = work[_W_R1], work[_W_RES], work[_W_STEP]
     slope_r, next_r, done_r = work[_W_SLOPE1], work[_W_NEXT], work[_W_DONE]
     for j in range(n):
