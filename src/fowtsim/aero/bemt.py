@@ -672,7 +672,6 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
                 if status[j] != 0.0:
                     continue
                 f0 = work[_W_RES, j]
-                step = work[_W_STEP, j]
                 phi1, s1, c1 = work[_W_PHI1, j], work[_W_SIN1, j], work[_W_COS1, j]
                 if special and _near_zero_inflow(vx[j], vy[j]):
                     evaluated = _evaluate_sc(phi1, s1, c1, vx[j], vy[j], theta, sigma_p, c_tip, c_hub, polars)
@@ -686,9 +685,7 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
                     status[j] = -1.0
                     continue
                 slope = work[_W_SLOPE1, j]
-                # converged: the step that reached phi1 was small (so, superlinearly, phi1 is
-                # far closer), or the step that would follow it is, with phi1's residual small
-                if work[_W_DONE, j] != 0.0:
+                if work[_W_DONE, j] != 0.0:  # converged (_secant_rows' tests)
                     if abs(res) > _ACCEPT_RESIDUAL:
                         status[j] = -1.0
                         continue
