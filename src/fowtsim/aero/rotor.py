@@ -342,32 +342,13 @@ def _station_dynamic_pressure(i, disk):
 
 
 @njit(inline="always")
-def _add_station_loads(i, disk, sectors, hub):
-    """Add station i's sector loads (Eqs. 5-6) about the apex to ``hub``."""
-    position = disk.position
-    q_c = _station_dynamic_pressure(i, disk)
-    # in registers: stored into hub sector by sector, each sum waited on its store
-    h0, h1, h2, h3, h4, h5 = hub[0], hub[1], hub[2], hub[3], hub[4], hub[5]
-    for j in range(disk.e_t.shape[0]):
-        fx, fy, fz = _sector_force(i, j, disk, sectors, q_c)
-        mx, my, mz = moment(position[i, j, 0], position[i, j, 1], position[i, j, 2], fx, fy, fz)
-        h0 += fx
-        h1 += fy
-        h2 += fz
-        h3 += mx
-        h4 += my
-        h5 += mz
-    hub[0], hub[1], hub[2], hub[3], hub[4], hub[5] = h0, h1, h2, h3, h4, h5
-
-
-@njit(inline="always")
 def station_load_terms(i, disk, sectors, terms):
-    """Station i's sector loads as the terms :func:`_add_station_loads` adds, force and
-    moment about the apex, into ``terms`` (6, N_theta): made beside the station's solve
-    on a threaded step, so that only their sum is left to one thread
-    (:func:`disk_loads_solved` with ``terms_ready``; the same products, added in the
-    same order, so the same sums bit for bit). A threaded step writes them into the first
-    six rows of the station's scratch slab, free once its solve is done."""
+    """Station i's sector loads (Eqs. 5-6), force and moment about the apex, into
+    ``terms`` (6, N_theta), for :func:`_add_terms_of_stations` to add: on a threaded step
+    made beside the station's solve, so that only their sum is left to one thread
+    (:func:`disk_loads_solved` with ``terms_ready``), otherwise just after it (the same
+    products, added in the same order, so the same sums bit for bit). They go into the
+    first six rows of the station's scratch slab, free once its solve is done."""
     position = disk.position
     q_c = _station_dynamic_pressure(i, disk)
     for j in range(disk.e_t.shape[0]):
@@ -382,15 +363,16 @@ def station_load_terms(i, disk, sectors, terms):
 
 
 @njit(inline="always")
-def _add_terms_of_stations(work, n_r, n_t, hub):
-    """The sum of the stations' load terms (:func:`station_load_terms`, the first six rows
-    of each station's slab of ``work``) into ``hub``: station by station, sector by
-    sector, as :func:`_add_station_loads` adds them. The sums are kept in registers and
-    the slabs indexed, not viewed: through ``hub``'s memory each sum waited on its store
-    (1.3 us a disk more), and a view a station costs a reference count; this is the
-    threaded step's serial part."""
+def _add_terms_of_stations(work, first, last, n_t, hub):
+    """Add the load terms (:func:`station_load_terms`) in the first six rows of slabs
+    ``first`` to ``last`` - 1 of ``work`` to ``hub``: slab by slab, sector by sector, the
+    one order of every path (a threaded step's stations each in its slab, where this is
+    the step's serial part; one station at a time in slab 0 otherwise). The sums are kept
+    in registers and the slabs indexed, not viewed: through ``hub``'s memory each sum
+    waited on its store (1.3 us a disk more), and a view a station costs a reference
+    count."""
     h0, h1, h2, h3, h4, h5 = hub[0], hub[1], hub[2], hub[3], hub[4], hub[5]
-    for i in range(n_r):
+    for i in range(first, last):
         for j in range(n_t):
             h0 += work[i, 0, j]
             h1 += work[i, 1, j]
@@ -484,7 +466,7 @@ def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
     for k in range(6):
         hub[k] = 0.0
     if terms_ready:
-        _add_terms_of_stations(work, n_r, n_t, hub)
+        _add_terms_of_stations(work, 0, n_r, n_t, hub)
         return solved
     n_eval = solved
     parallel = n_eval >= 0
@@ -528,7 +510,10 @@ def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
         if unsteady:
             airfoil_station(i, station[i], airfoil, ua_old, ua_new, ua_h, omega, pitch_rate, polars)
             station = airfoil.sectors
-        _add_station_loads(i, disk, station, hub)
+        # the loads' terms, then their sum, as a threaded step makes them: one path for both,
+        # the same sums bit for bit (the same products added in the same order)
+        station_load_terms(i, disk, station, work[slab, :6])
+        _add_terms_of_stations(work, slab, slab + 1, n_t, hub)
     if dynamic:
         end_step(inflow, a_sum / (n_r * n_t), u0_sum / (n_r * n_t))
     if unsteady:
