@@ -79,11 +79,13 @@ N_OUT = 12
 # divisions and the square root of the evaluations run over contiguous rows of sectors and
 # the compiler vectorises them (the table look-ups stay in a scalar pass before them).
 # State of the iterate: phi, residual, slope, status (0 iterating, 1 converged, -1 cold),
-# sin, cos; the step and the candidate phi1, sin, cos; the candidate's evaluation; the
-# secant slope through it, the step that would follow it and whether it is accepted.
+# sin, cos; the step and the candidate phi1, sin, cos; the candidate's evaluation (its
+# momentum terms k, k' and, in Buhl's region, a); the secant slope through it, the step
+# that would follow it and whether it is accepted; the sectors' V_x / V_y.
 (_W_PHI, _W_RES, _W_SLOPE, _W_STATUS, _W_SIN, _W_COS, _W_STEP, _W_PHI1, _W_SIN1, _W_COS1,
- _W_ALPHA, _W_CN, _W_CT, _W_F, _W_R1, _W_A, _W_AP, _W_SLOPE1, _W_NEXT, _W_DONE) = range(20)
-N_WORK = 20
+ _W_ALPHA, _W_CN, _W_CT, _W_F, _W_R1, _W_A, _W_AP, _W_SLOPE1, _W_NEXT, _W_DONE, _W_K, _W_KP,
+ _W_RATIO) = range(23)
+N_WORK = 23
 _SMALL_STEP = 0.01  # rad: below it the warm steps update sin/cos by _rotate_small
 _SMALL_ROTATION = 0.06  # rad: below it the warm start rotates by _asin_small
 # 1/6, 1/12, 1/20, 1/30, 1/42 each as two doubles (fowtsim._numerics.division)
@@ -464,14 +466,20 @@ def _look_up(work, j, phi, sphi, cphi, theta, c_tip, c_hub, polars):
 
 
 @njit(inline="always")
-def _momentum_rows(work, row_phi, row_sin, row_cos, vx, vy, sigma_p):
+def _momentum_rows(work, row_phi, row_sin, row_cos, vx, sigma_p):
     """:func:`_evaluate_sc`'s momentum balance (the axial and tangential inflow not near
-    zero) for every sector at once from the looked-up coefficients: the residual, a and
-    a' into rows R1, A, AP. Branch-free, the same arithmetic as :func:`_evaluate_sc` term
-    by term, so the same values; sectors not being evaluated compute values no one reads."""
+    zero) for every sector at once from the looked-up coefficients: the residual into row
+    R1, k and k' into rows K, KP. Branch-free, the same arithmetic as :func:`_evaluate_sc`
+    term by term, so the same values; sectors not being evaluated compute values no one
+    reads. Only what the next secant step needs is made here: the residual of the momentum
+    region (a <= 0.4). Returns how many sectors lie beyond it, where
+    :func:`_buhl_rows` gives the residual, and a; a and a' of the momentum region are made
+    from k and k' for the accepted iterate only (:func:`_induction`). Eight divisions and a
+    square root a sector became two: the evaluations waited on the divider."""
     phi_r, s_r, c_r = work[row_phi], work[row_sin], work[row_cos]
-    cn_r, ct_r, f_r = work[_W_CN], work[_W_CT], work[_W_F]
-    r_r, a_r, ap_r = work[_W_R1], work[_W_A], work[_W_AP]
+    cn_r, ct_r, f_r, ratio_r = work[_W_CN], work[_W_CT], work[_W_F], work[_W_RATIO]
+    r_r, k_r, kp_r = work[_W_R1], work[_W_K], work[_W_KP]
+    beyond = 0
     for j in range(vx.shape[0]):
         sphi, cphi, F, phi = s_r[j], c_r[j], f_r[j], phi_r[j]
         k = sigma_p * cn_r[j] / (4.0 * F * sphi * sphi)
@@ -479,19 +487,50 @@ def _momentum_rows(work, row_phi, row_sin, row_cos, vx, vy, sigma_p):
         k = -k if phi < 0.0 else k
         kp = -kp if vx[j] < 0.0 else kp
         brake = (abs(k + 1.0) < 1e-6) | (abs(kp - 1.0) < 1e-6)
-        ap = kp / (1.0 - kp)
-        inflow = vx[j] / vy[j] * cphi * (1.0 - kp)
-        momentum = k <= 2.0 / 3.0
+        inflow = ratio_r[j] * cphi * (1.0 - kp)
+        res = sphi * (1.0 + k) - inflow
+        beyond += 0 if k <= 2.0 / 3.0 else 1
+        r_r[j] = 1.0 if brake else res
+        k_r[j] = k
+        kp_r[j] = kp
+    return beyond
+
+
+@njit(inline="always")
+def _brake(k, kp):
+    return abs(k + 1.0) < 1e-6 or abs(kp - 1.0) < 1e-6
+
+
+@njit(inline="always")
+def _buhl_rows(work, row_sin, row_cos, status):
+    """The residual and a of the evaluated sectors (status 0) beyond the momentum region
+    (k > 2/3, a > 0.4: Buhl's modified Glauert correction) into rows R1 and A, after
+    :func:`_momentum_rows`; :func:`_evaluate_sc`'s arithmetic."""
+    s_r, c_r, f_r, ratio_r = work[row_sin], work[row_cos], work[_W_F], work[_W_RATIO]
+    r_r, a_r, k_r, kp_r = work[_W_R1], work[_W_A], work[_W_K], work[_W_KP]
+    for j in range(status.shape[0]):
+        k, kp = k_r[j], kp_r[j]
+        if status[j] != 0.0 or k <= 2.0 / 3.0 or _brake(k, kp):
+            continue
+        sphi, cphi, F = s_r[j], c_r[j], f_r[j]
         g1 = 2.0 * F * k - (10.0 / 9.0 - F)
         g2 = 2.0 * F * k - F * (4.0 / 3.0 - F)
         g3 = 2.0 * F * k - (25.0 / 9.0 - 2.0 * F)
-        root = math.sqrt(1.0 if momentum else g2)
-        a_buhl = 1.0 - 1.0 / (2.0 * root) if abs(g3) < 1e-6 else (g1 - root) / g3
-        a = k / (1.0 + k) if momentum else a_buhl
-        res = sphi * (1.0 + k) - inflow if momentum else sphi / (1.0 - a) - inflow
-        r_r[j] = 1.0 if brake else res
-        a_r[j] = 0.0 if brake else a
-        ap_r[j] = 0.0 if brake else ap
+        root = math.sqrt(g2)
+        a = 1.0 - 1.0 / (2.0 * root) if abs(g3) < 1e-6 else (g1 - root) / g3
+        inflow = ratio_r[j] * cphi * (1.0 - kp)
+        r_r[j] = sphi / (1.0 - a) - inflow
+        a_r[j] = a
+
+
+@njit(inline="always")
+def _induction(work, j):
+    """(a, a') of sector j's evaluated candidate (rows K, KP, A of :func:`_momentum_rows`
+    and :func:`_buhl_rows`; :func:`_evaluate_sc`'s arithmetic). Never called on a braked
+    evaluation: its residual is 1, never accepted."""
+    k, kp = work[_W_K, j], work[_W_KP, j]
+    a = k / (1.0 + k) if k <= 2.0 / 3.0 else work[_W_A, j]
+    return a, kp / (1.0 - kp)
 
 
 @njit(inline="always")
@@ -597,6 +636,9 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
     for j in range(n):
         status[j] = -1.0
     if warm:
+        ratio = work[_W_RATIO]
+        for j in range(n):
+            ratio[j] = vx[j] / vy[j]
         _predicted_rows(vx, vy, out, work)
         sp_r, cp_r, norm_r = work[_W_SIN1], work[_W_COS1], work[_W_STEP]
         for j in range(n):
@@ -626,7 +668,8 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
             work[_W_SLOPE, j] = s0
             status[j] = 0.0
             _look_up(work, j, phi0, s0_, c0_, theta, c_tip, c_hub, polars)
-        _momentum_rows(work, _W_PHI, _W_SIN, _W_COS, vx, vy, sigma_p)
+        if _momentum_rows(work, _W_PHI, _W_SIN, _W_COS, vx, sigma_p) > 0:
+            _buhl_rows(work, _W_SIN, _W_COS, status)
         special = False
         for j in range(n):
             special |= _near_zero_inflow(vx[j], vy[j])
@@ -660,7 +703,8 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
                 _look_up(work, j, phi1, work[_W_SIN1, j], work[_W_COS1, j], theta, c_tip, c_hub, polars)
             if pending == 0:
                 break
-            _momentum_rows(work, _W_PHI1, _W_SIN1, _W_COS1, vx, vy, sigma_p)
+            if _momentum_rows(work, _W_PHI1, _W_SIN1, _W_COS1, vx, sigma_p) > 0:
+                _buhl_rows(work, _W_SIN1, _W_COS1, status)
             if special:
                 for j in range(n):
                     if status[j] == 0.0 and _near_zero_inflow(vx[j], vy[j]):
@@ -673,13 +717,7 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
                     continue
                 f0 = work[_W_RES, j]
                 phi1, s1, c1 = work[_W_PHI1, j], work[_W_SIN1, j], work[_W_COS1, j]
-                if special and _near_zero_inflow(vx[j], vy[j]):
-                    evaluated = _evaluate_sc(phi1, s1, c1, vx[j], vy[j], theta, sigma_p, c_tip, c_hub, polars)
-                else:
-                    a, ap = work[_W_A, j], work[_W_AP, j]
-                    evaluated = (r1_r[j], a, ap, work[_W_CN, j], work[_W_CT, j], work[_W_F, j],
-                                 work[_W_ALPHA, j], a * vx[j], ap * vy[j])
-                res = evaluated[0]
+                res = r1_r[j]
                 n_eval += 1
                 if res == f0:
                     status[j] = -1.0
@@ -689,6 +727,12 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
                     if abs(res) > _ACCEPT_RESIDUAL:
                         status[j] = -1.0
                         continue
+                    if special and _near_zero_inflow(vx[j], vy[j]):
+                        evaluated = _evaluate_sc(phi1, s1, c1, vx[j], vy[j], theta, sigma_p, c_tip, c_hub, polars)
+                    else:
+                        a, ap = _induction(work, j)
+                        evaluated = (res, a, ap, work[_W_CN, j], work[_W_CT, j], work[_W_F, j],
+                                     work[_W_ALPHA, j], a * vx[j], ap * vy[j])
                     _store(out[j], phi1, s1, c1, vx[j], vy[j], evaluated)
                     phi_state[j] = phi1
                     slope_state[j] = slope
