@@ -466,12 +466,6 @@ def _look_up(work, j, phi, sphi, cphi, theta, c_tip, c_hub, polars):
 
 
 @njit(inline="always")
-def _brake(k, kp):
-    # the propeller-brake state of _evaluate_sc (k = -1 or k' = 1), branch-free
-    return (abs(k + 1.0) < 1e-6) | (abs(kp - 1.0) < 1e-6)
-
-
-@njit(inline="always")
 def _momentum_rows(work, row_phi, row_sin, row_cos, vx, sigma_p):
     """:func:`_evaluate_sc`'s momentum balance (the axial and tangential inflow not near
     zero) for every sector at once from the looked-up coefficients: the residual into row
@@ -492,7 +486,7 @@ def _momentum_rows(work, row_phi, row_sin, row_cos, vx, sigma_p):
         kp = sigma_p * ct_r[j] / (4.0 * F * sphi * cphi)
         k = -k if phi < 0.0 else k
         kp = -kp if vx[j] < 0.0 else kp
-        brake = _brake(k, kp)
+        brake = (abs(k + 1.0) < 1e-6) | (abs(kp - 1.0) < 1e-6)
         inflow = ratio_r[j] * cphi * (1.0 - kp)
         res = sphi * (1.0 + k) - inflow
         beyond += 0 if k <= 2.0 / 3.0 else 1
@@ -500,6 +494,11 @@ def _momentum_rows(work, row_phi, row_sin, row_cos, vx, sigma_p):
         k_r[j] = k
         kp_r[j] = kp
     return beyond
+
+
+@njit(inline="always")
+def _brake(k, kp):
+    return abs(k + 1.0) < 1e-6 or abs(kp - 1.0) < 1e-6
 
 
 @njit(inline="always")
