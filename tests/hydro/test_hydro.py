@@ -100,3 +100,41 @@ def test_restoring_matches_wamit_hst_and_weight(volturn):
     expected = volturn.hydro.hydrostatic_stiffness + gravity_stiffness(weight, volturn.mass.center_of_mass)
     for i, j in ((2, 2), (3, 3), (4, 4), (2, 4)):
         assert c[i, j] == pytest.approx(expected[i, j], rel=1e-4, abs=1e-6 * expected[4, 4])
+
+
+def _memory_by_numpy(memory, history, head):
+    """-sum over lags 1..n-1 of K(m dt) v(t - m dt), straight from the pairs' kernels."""
+    n = memory.n_lags
+    past = history[(head - np.arange(1, n)) % n]  # (n - 1, 6): m = 1 first
+    force = np.zeros(6)
+    for p, (d, c) in enumerate(zip(memory.row, memory.col)):
+        force[d] -= np.dot(memory.kernel[1:, p], past[:, c])
+    return force
+
+
+@pytest.mark.parametrize("relative_tolerance", [1e-4, 1e-9])
+def test_radiation_memory_sum_against_a_direct_convolution(volturn, relative_tolerance):
+    """Both forms of the memory sum (two pairs a force DOF in registers; the general one
+    when a DOF keeps more pairs) against numpy's, and the same bits as each other."""
+    from fowtsim.hydro.radiation import RadiationMemory, memory_force_history
+
+    memory = RadiationMemory.build(volturn.hydro, 13.1 / 200, 60.0, relative_tolerance=relative_tolerance)
+    row_kernel, row_col = memory.by_force_row()
+    most_pairs = np.bincount(memory.row, minlength=6).max()
+    assert (row_col.size == 12) == (most_pairs <= 2)
+    if relative_tolerance == 1e-4:
+        assert row_col.size == 12  # VolturnUS-S: surge-pitch and sway-roll, so the unrolled form
+    else:
+        assert most_pairs > 2      # more pairs kept: the general sum
+    rng = np.random.default_rng(3)
+    history = rng.normal(size=(memory.n_lags, 6)) * np.array([1.0, 1.0, 0.5, 0.02, 0.02, 0.01])
+    empty_kernel, empty_col = np.zeros(0), np.zeros(0, np.uint64)
+    for head in (0, 1, 400, memory.n_lags - 1):
+        fast = np.zeros(6)
+        general = np.zeros(6)
+        memory_force_history(memory.kernel, memory.row, memory.col, row_kernel, row_col, history, head, fast)
+        memory_force_history(memory.kernel, memory.row, memory.col, empty_kernel, empty_col, history, head, general)
+        np.testing.assert_array_equal(fast, general)
+        reference = _memory_by_numpy(memory, history, head)
+        scale = np.abs(memory.kernel).max() * np.abs(history).max() * memory.n_lags
+        np.testing.assert_allclose(fast, reference, rtol=0, atol=1e-15 * scale)

@@ -87,14 +87,37 @@ class RadiationMemory:
         """Ring buffer of past velocities (n_lags, 6), all zero (the body starts at rest)."""
         return np.zeros((self.n_lags, 6))
 
+    def by_force_row(self) -> tuple[np.ndarray, np.ndarray]:
+        """The kernel packed two pairs to a force DOF, for :func:`memory_force_history`'s
+        unrolled sum: (``row_kernel`` (n_lags * 12,), ``row_col`` (12,) uint64), where
+        ``row_kernel[12 m + 2 d + s]`` is the kernel at lag m of the s-th kept pair whose
+        force DOF is d (in the pairs' order) and ``row_col[2 d + s]`` its velocity DOF; a
+        DOF with fewer than two pairs is padded with zero kernels. Empty arrays when a DOF
+        has more than two pairs (the general sum serves then)."""
+        counts = np.bincount(self.row, minlength=6)
+        if counts.max(initial=0) > 2:
+            return np.zeros(0), np.zeros(0, np.uint64)
+        kernel = np.zeros((self.n_lags, 6, 2))
+        col = np.zeros((6, 2), np.uint64)
+        filled = np.zeros(6, np.int64)
+        for p, (d, c) in enumerate(zip(self.row, self.col)):
+            kernel[:, d, filled[d]] = self.kernel[:, p]
+            col[d, filled[d]] = c
+            filled[d] += 1
+        return kernel.reshape(-1), col.reshape(-1)
+
 
 @njit
-def memory_force_history(kernel, row, col, history, head, out):
+def memory_force_history(kernel, row, col, row_kernel, row_col, history, head, out):
     """The part of the memory force that uses past velocities (lags 1..n_lags-1).
 
     ``history[(head - m) % n]`` is the velocity m steps before the step being computed
-    (m = 1 the latest stored). Writes -sum into ``out`` (6,).
+    (m = 1 the latest stored). Writes -sum into ``out`` (6,). ``row_kernel``, ``row_col``:
+    :meth:`RadiationMemory.by_force_row`, or empty for the general sum over the pairs.
     """
+    if row_col.size == 12:
+        _memory_two_pairs_a_row(row_kernel, row_col, history, head, out)
+        return
     n = kernel.shape[0]
     for d in range(6):
         out[d] = 0.0
@@ -107,6 +130,47 @@ def memory_force_history(kernel, row, col, history, head, out):
             slot += n
         for p in range(row.size):
             out[row[p]] -= kernel[m, p] * history[slot, col[p]]
+
+
+@njit
+def _memory_two_pairs_a_row(row_kernel, row_col, history, head, out):
+    """:func:`memory_force_history` with at most two pairs a force DOF (VolturnUS-S and
+    most hulls: surge-pitch and sway-roll are the couplings), each DOF's sum in a register.
+    Every DOF's terms come in the order of the general sum (lag by lag, its pairs in
+    turn; a padded pair adds -0 x v, exactly nothing), so the same bits. The general sum
+    went through ``out`` in memory: a store and a reload per term, the sum's chain waiting
+    on store forwarding (11.0-11.7 us a call for the 917 lags of VolturnUS-S at the
+    benchmark's step; 4.2-4.3 us so, 2026-12-22)."""
+    n = history.shape[0]
+    u = np.uint64
+    c00, c01, c10, c11, c20, c21 = row_col[0], row_col[1], row_col[2], row_col[3], row_col[4], row_col[5]
+    c30, c31, c40, c41, c50, c51 = row_col[6], row_col[7], row_col[8], row_col[9], row_col[10], row_col[11]
+    f0 = f1 = f2 = f3 = f4 = f5 = 0.0
+    slot = head
+    for m in range(1, n):
+        slot -= 1
+        if slot < 0:
+            slot += n
+        k = u(12 * m)  # unsigned: no negative-index wraparound compiled into the loads
+        s = u(slot)
+        f0 = f0 - row_kernel[k] * history[s, c00]
+        f0 = f0 - row_kernel[k + u(1)] * history[s, c01]
+        f1 = f1 - row_kernel[k + u(2)] * history[s, c10]
+        f1 = f1 - row_kernel[k + u(3)] * history[s, c11]
+        f2 = f2 - row_kernel[k + u(4)] * history[s, c20]
+        f2 = f2 - row_kernel[k + u(5)] * history[s, c21]
+        f3 = f3 - row_kernel[k + u(6)] * history[s, c30]
+        f3 = f3 - row_kernel[k + u(7)] * history[s, c31]
+        f4 = f4 - row_kernel[k + u(8)] * history[s, c40]
+        f4 = f4 - row_kernel[k + u(9)] * history[s, c41]
+        f5 = f5 - row_kernel[k + u(10)] * history[s, c50]
+        f5 = f5 - row_kernel[k + u(11)] * history[s, c51]
+    out[0] = f0
+    out[1] = f1
+    out[2] = f2
+    out[3] = f3
+    out[4] = f4
+    out[5] = f5
 
 
 @njit

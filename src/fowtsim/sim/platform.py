@@ -103,6 +103,8 @@ class RadiationArrays(NamedTuple):
     kernel: np.ndarray    # (n_lags, n_pairs) K(k dt) with the trapezoid weights folded in
     row: np.ndarray       # (n_pairs,) force DOF of each pair
     col: np.ndarray       # (n_pairs,) velocity DOF
+    row_kernel: np.ndarray  # (n_lags * 12,) two pairs a force DOF, or empty (RadiationMemory.by_force_row)
+    row_col: np.ndarray     # (12,) uint64 their velocity DOFs, or empty
 
 
 class DragArrays(NamedTuple):
@@ -221,7 +223,7 @@ class PlatformModel:
         return PlatformArrays(
             self.inv_mass, self.body, self.extra,
             ExcitationArrays(e.omega, e.kx, e.ky, e.phase, e.coeff_re, e.coeff_im, self.wave_scale),
-            RadiationArrays(r.kernel, r.row, r.col),
+            RadiationArrays(r.kernel, r.row, r.col, *r.by_force_row()),
             DragArrays(s.position, s.axis, s.section_a, s.section_b, s.coefficient, self.strip_velocity),
             (m.anchor, m.fairlead, m.properties))
 
@@ -311,7 +313,7 @@ def hydro_held_loads(t, step, y_pred, rad, exc, vel_hist, head, out):
     They need only the prediction, not the rotor's loads (a threaded turbine step
     computes them beside the rotor's stations). ``rad``, ``exc``: the platform's
     :class:`RadiationArrays` and :class:`ExcitationArrays`."""
-    memory_force_history(rad.kernel, rad.row, rad.col, vel_hist, head, out)
+    memory_force_history(rad.kernel, rad.row, rad.col, rad.row_kernel, rad.row_col, vel_hist, head, out)
     excitation_force(t, y_pred[0], y_pred[1], exc.omega, exc.kx, exc.ky, exc.phase, exc.coeff_re, exc.coeff_im,
                      exc.scale[step], out)
 
