@@ -50,6 +50,15 @@ tolerance (fowtsim.aero.operating_points): a further 2.3e-9 of range (fig13 case
 5.2e-10 (fixed case). The AVX-512 recording of 2026-12-21 went with it: it recorded the earlier
 iteration, and no host with AVX-512 was here to record the new one.
 
+Re-recorded 2026-12-22 (fourth session, the same AVX2 host) for the warm BEMT's handling of
+an iterate whose step is below the tolerance but whose residual is above ``_ACCEPT_RESIDUAL``
+(fowtsim.aero.bemt): it takes one more secant step where it was solved cold by Brent's
+method (4.3 sectors a step of the coupled-like sequence, nearly all at the innermost
+station; the same closeness to Brent's roots, hub loads within 1.8e-9). The channels
+moved by at most 5.2e-7 of range in the fixed case (RootMyc3; median 1.6e-8), 3.8e-7 and
+1.5e-7 in the two coupled cases (TwrBsMzt, RootMxc3; medians 5.7e-8, 1.3e-8); the
+platform case is unchanged.
+
 The turbulent case runs with ``wind.period: exact`` since 2026-12-21 (the turbulence
 generator's version 2 rounds the period up to a fast FFT length by default, another
 realization): this guards the coupling, not the generator, and the exact period keeps

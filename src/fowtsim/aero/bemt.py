@@ -33,6 +33,12 @@ of each component's largest value, 3.14 and 3.34 residual evaluations a sector (
 check 1e-6 against a cold solve). An error bound of 1e-7 rad would take 2.74 evaluations
 (hub loads within 2.0e-7); it is not the default, the dynamic inflow's check that its
 zero-time-constant limit is the quasi-steady rotor to 1e-8 holds only to 2.2e-7 with it.
+Either test accepts only an iterate whose residual is within ``_ACCEPT_RESIDUAL`` = 1e-7;
+one beyond it takes another secant step. (Until 2026-12-22 it was solved cold: 4.3 sectors
+a step of the coupled-like sequence, nearly all at the innermost station, where a Newton
+step on the stored slope lands within the step test, 8e-7 rad, with a residual of
+1.2e-7, and Brent's method then spent some twelve evaluations that one secant step
+replaces; 3.107 against 3.137 evaluations a sector, the same closeness to Brent's roots.)
 
 Warm start. The previous root, moved by the change of the inflow at frozen induction
 (phi = atan2(Vx (1 - a), Vy (1 + a')) with the previous a, a'), starts a Newton step on
@@ -550,8 +556,8 @@ def _secant_rows(work, n):
         nxt = -r / slope
         slope_r[j] = slope
         next_r[j] = nxt
-        done = (abs(step) < SECANT_STEP_TOL) | (abs(r) < RESIDUAL_TOL) | (
-            (abs(nxt) < SECANT_ERROR_TOL) & (abs(r) <= _ACCEPT_RESIDUAL))
+        done = ((abs(step) < SECANT_STEP_TOL) | (abs(nxt) < SECANT_ERROR_TOL) | (abs(r) < RESIDUAL_TOL)) & (
+            abs(r) <= _ACCEPT_RESIDUAL)
         done_r[j] = 1.0 if done else 0.0
 
 
@@ -724,9 +730,6 @@ def solve_station(vx, vy, theta, sigma_p, c_tip, c_hub, polars, phi_state, slope
                     continue
                 slope = work[_W_SLOPE1, j]
                 if work[_W_DONE, j] != 0.0:  # converged (_secant_rows' tests)
-                    if abs(res) > _ACCEPT_RESIDUAL:
-                        status[j] = -1.0
-                        continue
                     if special and _near_zero_inflow(vx[j], vy[j]):
                         evaluated = _evaluate_sc(phi1, s1, c1, vx[j], vy[j], theta, sigma_p, c_tip, c_hub, polars)
                     else:
