@@ -57,7 +57,12 @@ method (4.3 sectors a step of the coupled-like sequence, nearly all at the inner
 station; the same closeness to Brent's roots, hub loads within 1.8e-9). The channels
 moved by at most 5.2e-7 of range in the fixed case (RootMyc3; median 1.6e-8), 3.8e-7 and
 1.5e-7 in the two coupled cases (TwrBsMzt, RootMxc3; medians 5.7e-8, 1.3e-8); the
-platform case is unchanged.
+platform case is unchanged. Recorded again the same day for two sums made in another order
+(the disk's loads as each station's sum, made beside its solve, then the stations' in turn,
+fowtsim.aero.rotor.station_loads; the disk average of Eq. 33 in four interleaved partial
+sums, fowtsim.sim.rotor.disk_average; both within round-off of the single running sums):
+against the recording before it, at most 4.5e-7 of range (fixed case, RootMyc3; median
+1.4e-8), 3.3e-7 and 1.3e-7 (TwrBsMzt, RootMxc3); the platform case unchanged.
 
 The turbulent case runs with ``wind.period: exact`` since 2026-12-21 (the turbulence
 generator's version 2 rounds the period up to a fast FFT length by default, another

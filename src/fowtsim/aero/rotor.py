@@ -342,44 +342,66 @@ def _station_dynamic_pressure(i, disk):
 
 
 @njit(inline="always")
-def station_load_terms(i, disk, sectors, terms):
-    """Station i's sector loads (Eqs. 5-6), force and moment about the apex, into
-    ``terms`` (6, N_theta), for :func:`_add_terms_of_stations` to add: on a threaded step
-    made beside the station's solve, so that only their sum is left to one thread
-    (:func:`disk_loads_solved` with ``terms_ready``), otherwise just after it (the same
-    products, added in the same order, so the same sums bit for bit). They go into the
-    first six rows of the station's scratch slab, free once its solve is done."""
+def station_loads(i, disk, sectors):
+    """Station i's sector loads (Eqs. 5-6) summed over its sectors: (Fx, Fy, Fz, Mx, My,
+    Mz) about the apex in the shaft frame. The disk's loads are these added station by
+    station (:func:`add_station_loads`), the one order of every path; on a threaded step
+    they are made beside the station's solve (:func:`store_station_loads`), so that only
+    the sum of the stations' is left to one thread."""
     position = disk.position
     q_c = _station_dynamic_pressure(i, disk)
+    f0 = f1 = f2 = f3 = f4 = f5 = 0.0
     for j in range(disk.e_t.shape[0]):
         fx, fy, fz = _sector_force(i, j, disk, sectors, q_c)
         mx, my, mz = moment(position[i, j, 0], position[i, j, 1], position[i, j, 2], fx, fy, fz)
-        terms[0, j] = fx
-        terms[1, j] = fy
-        terms[2, j] = fz
-        terms[3, j] = mx
-        terms[4, j] = my
-        terms[5, j] = mz
+        f0 += fx
+        f1 += fy
+        f2 += fz
+        f3 += mx
+        f4 += my
+        f5 += mz
+    return f0, f1, f2, f3, f4, f5
+
+
+@njit  # not inlined: in the threaded step's prange body numba's parfor pass mistook the
+# sums' scalars for the loop's own (the two-thread run's loads went wrong, 2026-12-22)
+def store_station_loads(i, disk, sectors, work):
+    """:func:`station_loads` of station i into the first column of the first six rows of
+    its scratch slab ``work[i]``, free once its solve is done."""
+    f0, f1, f2, f3, f4, f5 = station_loads(i, disk, sectors)
+    work[i, 0, 0] = f0
+    work[i, 1, 0] = f1
+    work[i, 2, 0] = f2
+    work[i, 3, 0] = f3
+    work[i, 4, 0] = f4
+    work[i, 5, 0] = f5
 
 
 @njit(inline="always")
-def _add_terms_of_stations(work, first, last, n_t, hub):
-    """Add the load terms (:func:`station_load_terms`) in the first six rows of slabs
-    ``first`` to ``last`` - 1 of ``work`` to ``hub``: slab by slab, sector by sector, the
-    one order of every path (a threaded step's stations each in its slab, where this is
-    the step's serial part; one station at a time in slab 0 otherwise). The sums are kept
-    in registers and the slabs indexed, not viewed: through ``hub``'s memory each sum
-    waited on its store (1.3 us a disk more), and a view a station costs a reference
-    count."""
+def add_station_loads(hub, f0, f1, f2, f3, f4, f5):
+    hub[0] += f0
+    hub[1] += f1
+    hub[2] += f2
+    hub[3] += f3
+    hub[4] += f4
+    hub[5] += f5
+
+
+@njit(inline="always")
+def _add_stored_station_loads(work, n_r, hub):
+    """Add the stations' loads that :func:`store_station_loads` left in their slabs to
+    ``hub``, station by station. Until 2026-12-22 the sectors' terms were stored and summed
+    here, one running sum over the disk's 1800 sectors on the main thread alone of a
+    threaded step (2.1 us a step, its operands from the L2 cache); now the stations' threads
+    sum their own sectors and 50 sums are left."""
     h0, h1, h2, h3, h4, h5 = hub[0], hub[1], hub[2], hub[3], hub[4], hub[5]
-    for i in range(first, last):
-        for j in range(n_t):
-            h0 += work[i, 0, j]
-            h1 += work[i, 1, j]
-            h2 += work[i, 2, j]
-            h3 += work[i, 3, j]
-            h4 += work[i, 4, j]
-            h5 += work[i, 5, j]
+    for i in range(n_r):
+        h0 += work[i, 0, 0]
+        h1 += work[i, 1, 0]
+        h2 += work[i, 2, 0]
+        h3 += work[i, 3, 0]
+        h4 += work[i, 4, 0]
+        h5 += work[i, 5, 0]
     hub[0], hub[1], hub[2], hub[3], hub[4], hub[5] = h0, h1, h2, h3, h4, h5
 
 
@@ -459,14 +481,14 @@ def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
     the scratch) done before, -1 solves them here one by one as the loads are summed.
     ``terms_ready`` (quasi-steady inflow and steady airfoil only): that solve also left
     each station's load terms in the first six rows of its slab
-    (:func:`station_load_terms`), and only their sum is made here."""
+    (:func:`store_station_loads`), and only their sum is made here."""
     sectors, work = memory.sectors, memory.work
     n_r = disk.r.shape[0]
     n_t = disk.e_t.shape[0]
     for k in range(6):
         hub[k] = 0.0
     if terms_ready:
-        _add_terms_of_stations(work, 0, n_r, n_t, hub)
+        _add_stored_station_loads(work, n_r, hub)
         return solved
     n_eval = solved
     parallel = n_eval >= 0
@@ -510,10 +532,10 @@ def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
         if unsteady:
             airfoil_station(i, station[i], airfoil, ua_old, ua_new, ua_h, omega, pitch_rate, polars)
             station = airfoil.sectors
-        # the loads' terms, then their sum, as a threaded step makes them: one path for both,
-        # the same sums bit for bit (the same products added in the same order)
-        station_load_terms(i, disk, station, work[slab, :6])
-        _add_terms_of_stations(work, slab, slab + 1, n_t, hub)
+        # the station's loads, then their sum, as a threaded step makes them: one path for
+        # both, the same sums bit for bit (the same products added in the same order)
+        f0, f1, f2, f3, f4, f5 = station_loads(i, disk, station)
+        add_station_loads(hub, f0, f1, f2, f3, f4, f5)
     if dynamic:
         end_step(inflow, a_sum / (n_r * n_t), u0_sum / (n_r * n_t))
     if unsteady:

@@ -36,7 +36,7 @@ import xarray as xr
 from fowtsim._numerics import borrowed, dispatch_on_first, fetch_add, njit, prange
 from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY, inflow_tau1
 from fowtsim.aero.rotor import (DiskArrays, ParallelDiskArrays, RotorDisk, disk_loads_solved, solve_one_station,
-                               station_load_terms)
+                               store_station_loads)
 from fowtsim.aero.steady import shaft_to_inertial
 from fowtsim.aero.unsteady_airfoil import MODE_STEADY
 from fowtsim.control import controller as ck
@@ -98,7 +98,7 @@ def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz
                                held, drag, mooring, hv, loads, claims, terms):
     """The rotor's stations (their sector points posed, :func:`fowtsim.sim.rotor.pose_points`
     at pose q and rates v, their wind, :func:`fowtsim.sim.rotor.station_inflow`, then their
-    warm BEMT and, with ``terms``, their load terms, :func:`fowtsim.aero.rotor.station_load_terms`)
+    warm BEMT and, with ``terms``, their loads, :func:`fowtsim.aero.rotor.store_station_loads`)
     and the platform's loads that need only the prediction ``y_pred`` (the hydrodynamic
     held loads, :func:`hydro_held_loads`, into ``held``; the drag strips' and the mooring
     lines' forces, :func:`fowtsim.sim.platform.point_forces`, into ``loads``, the lines
@@ -136,7 +136,7 @@ def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz
             station_inflow(i, t, grid, sector_xyz, sector_vel, rot, wind_in, offsets, weights, wind)
             n_eval += solve_one_station(i, i, wind, omega, pitch, disk, memory, True)
             if terms:
-                station_load_terms(i, disk, memory.sectors, memory.work[i, :6])
+                store_station_loads(i, disk, memory.sectors, memory.work)
     return n_eval
 
 

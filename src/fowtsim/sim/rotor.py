@@ -173,11 +173,25 @@ def hub_wind_and_disk_average(t, rotor):
     ``rotor.work.wind_in``: the wind at the hub, and (hub-point u, disk-averaged u)."""
     work = rotor.work
     sample_field(rotor.wind, t, rotor.kinematics.hub_xyz, work.hub_wind, work.hub_sample)
-    area_w, wind_in = rotor.geometry.area_weights, work.wind_in
-    ra = 0.0
-    for p in range(area_w.shape[0]):
-        ra += area_w[p] * wind_in[p, 0]
-    return work.hub_wind[0, 0], ra
+    return work.hub_wind[0, 0], disk_average(rotor.geometry.area_weights, work.wind_in)
+
+
+@njit(inline="always")
+def disk_average(area_w, wind_in):
+    """Eq. (33): the area-weighted mean of the sectors' axial wind ``wind_in[:, 0]``, in four
+    interleaved partial sums, then pairwise (one running sum over the 1800 points was a
+    chain of dependent additions, 1.7 us a step; four overlap)."""
+    n = area_w.shape[0]
+    s0 = s1 = s2 = s3 = 0.0
+    m = n - n % 4
+    for p in range(0, m, 4):
+        s0 += area_w[p] * wind_in[p, 0]
+        s1 += area_w[p + 1] * wind_in[p + 1, 0]
+        s2 += area_w[p + 2] * wind_in[p + 2, 0]
+        s3 += area_w[p + 3] * wind_in[p + 3, 0]
+    for p in range(m, n):
+        s0 += area_w[p] * wind_in[p, 0]
+    return (s0 + s1) + (s2 + s3)
 
 
 @njit(inline="always")
