@@ -137,3 +137,28 @@ def test_warm_start_rotation_series_against_arcsin():
     assert np.all(np.abs(got - want) <= np.spacing(np.abs(want)))
     omitted = 429.0 / 30720.0 * bemt._SMALL_ROTATION ** 14  # the x**15 term over x
     assert omitted < 1.1e-19
+
+
+def test_innermost_station_stays_warm(disk):
+    """At the innermost station (the cylinder at r = 5.1 m, V_y of 3-5 m/s, the inflow angle
+    moving 0.01-0.03 rad a step) the Newton step from the warm start lands inside the step
+    test with a residual just beyond the acceptance bound; one more secant step finishes
+    it, where a cold solve took some twelve evaluations more (3.7 a sector over this
+    sequence until 2026-12-22; 2.3 since). The roots are Brent's to 1e-7 rad."""
+    i = 0
+    rng = np.random.default_rng(11)
+    n, steps = 36, 40
+    vx = rng.uniform(11.0, 13.0, n)
+    vy = rng.uniform(2.7, 5.5, n)
+    prev, phi_s, slope_s, _ = _solve(disk, i, vx, vy, 0.0)
+    n_warm = 0
+    for _ in range(steps):
+        vx = vx + rng.normal(0, 0.15, n)
+        vy = np.clip(vy + rng.normal(0, 0.15, n), 2.5, 6.0)
+        warm, phi_s, slope_s, n_evals = _solve(disk, i, vx, vy, 0.0, phi_state=phi_s, slope_state=slope_s,
+                                              previous=prev, warm=True)
+        cold, *_ = _solve(disk, i, vx, vy, 0.0)
+        np.testing.assert_allclose(warm[:, bemt.OUT_PHI], cold[:, bemt.OUT_PHI], atol=1e-7, rtol=0)
+        n_warm += n_evals
+        prev = warm
+    assert n_warm / (steps * n) < 3.0
