@@ -35,7 +35,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fowtsim._numerics import dispatch_on_first, njit, prange
-from fowtsim._numerics.wrench import moment
+from fowtsim._numerics.wrench import wrench_plus
 from fowtsim.aero import bemt
 from fowtsim.aero.dynamic_inflow import (MODE_QUASI_STEADY, DynamicInflow, InflowState, begin_step, end_step,
                                          filter_station)
@@ -350,17 +350,11 @@ def station_loads(i, disk, sectors):
     the sum of the stations' is left to one thread."""
     position = disk.position
     q_c = _station_dynamic_pressure(i, disk)
-    f0 = f1 = f2 = f3 = f4 = f5 = 0.0
+    w = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     for j in range(disk.e_t.shape[0]):
         fx, fy, fz = _sector_force(i, j, disk, sectors, q_c)
-        mx, my, mz = moment(position[i, j, 0], position[i, j, 1], position[i, j, 2], fx, fy, fz)
-        f0 += fx
-        f1 += fy
-        f2 += fz
-        f3 += mx
-        f4 += my
-        f5 += mz
-    return f0, f1, f2, f3, f4, f5
+        w = wrench_plus(w, position[i, j, 0], position[i, j, 1], position[i, j, 2], fx, fy, fz)
+    return w
 
 
 @njit  # not inlined: in the threaded step's prange body numba's parfor pass mistook the
