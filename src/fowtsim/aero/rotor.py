@@ -372,13 +372,10 @@ def store_station_loads(i, disk, sectors, work):
 
 
 @njit(inline="always")
-def add_station_loads(hub, f0, f1, f2, f3, f4, f5):
-    hub[0] += f0
-    hub[1] += f1
-    hub[2] += f2
-    hub[3] += f3
-    hub[4] += f4
-    hub[5] += f5
+def add_station_loads(hub, loads):
+    """``hub`` (6,) += a station's ``loads`` (:func:`station_loads`)."""
+    for k in range(6):
+        hub[k] += loads[k]
 
 
 @njit(inline="always")
@@ -474,8 +471,8 @@ def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
     is the residual evaluations of a solve of every station (each in its own slab of
     the scratch) done before, -1 solves them here one by one as the loads are summed.
     ``terms_ready`` (quasi-steady inflow and steady airfoil only): that solve also left
-    each station's load terms in the first six rows of its slab
-    (:func:`store_station_loads`), and only their sum is made here."""
+    each station's loads, summed over its sectors, in the first column of the first six
+    rows of its slab (:func:`store_station_loads`), and only their sum is made here."""
     sectors, work = memory.sectors, memory.work
     n_r = disk.r.shape[0]
     n_t = disk.e_t.shape[0]
@@ -528,8 +525,7 @@ def disk_loads_solved(t, wind, omega, pitch, disk, memory, inflow, airfoil, warm
             station = airfoil.sectors
         # the station's loads, then their sum, as a threaded step makes them: one path for
         # both, the same sums bit for bit (the same products added in the same order)
-        f0, f1, f2, f3, f4, f5 = station_loads(i, disk, station)
-        add_station_loads(hub, f0, f1, f2, f3, f4, f5)
+        add_station_loads(hub, station_loads(i, disk, station))
     if dynamic:
         end_step(inflow, a_sum / (n_r * n_t), u0_sum / (n_r * n_t))
     if unsteady:
