@@ -64,6 +64,13 @@ sums, fowtsim.sim.rotor.disk_average; both within round-off of the single runnin
 against the recording before it, at most 4.5e-7 of range (fixed case, RootMyc3; median
 1.4e-8), 3.3e-7 and 1.3e-7 (TwrBsMzt, RootMxc3); the platform case unchanged.
 
+Recorded 2026-12-25 on an AMD EPYC host with AVX-512 (family 26 model 2; numpy finds AVX512F
+and AVX512_SKX, numba compiles for znver5), the code unchanged (e3e3959), because no recording
+matched it: against the AVX2 recording the fixed case moved by up to 2.5e-7 of range
+(RootMyc3; median 7.8e-9), the two coupled cases by 7.2e-8 and 1.8e-7 (RootMxc3, TwrBsMzt;
+medians 6.2e-9, 2.7e-8), the platform case not at all. The AVX2 recording stays for the
+host without AVX-512.
+
 The turbulent case runs with ``wind.period: exact`` since 2026-12-21 (the turbulence
 generator's version 2 rounds the period up to a fast FFT length by default, another
 realization): this guards the coupling, not the generator, and the exact period keeps
