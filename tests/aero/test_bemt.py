@@ -128,12 +128,15 @@ def test_loss_factor_against_prandtl():
 
 def test_warm_start_rotation_series_against_arcsin():
     """The warm start's rotation to the predicted inflow angle (a series, in place of atan2,
-    up to _SMALL_ROTATION rad) is within one unit in the last place of numpy's arcsin; the
-    first term it omits is below 1.1e-19 of the angle."""
+    up to _SMALL_ROTATION rad) is within one unit in the last place of the C library's asin;
+    the first term it omits is below 1.1e-19 of the angle. The reference is ``math.asin``, not
+    numpy's arcsin: numpy takes its own SIMD arcsin where the CPU has AVX-512 (0.71 units from
+    the exact value against the C library's 0.51, measured 2026-12-25 against long double), so
+    numpy's answer depends on the host; where it has no AVX-512 numpy calls the C library."""
     x = np.concatenate([np.linspace(-bemt._SMALL_ROTATION, bemt._SMALL_ROTATION, 4001),
                         np.geomspace(1e-12, bemt._SMALL_ROTATION, 500)])
     got = np.array([bemt._asin_small(float(v)) for v in x])
-    want = np.arcsin(x)
+    want = np.array([math.asin(float(v)) for v in x])
     assert np.all(np.abs(got - want) <= np.spacing(np.abs(want)))
     omitted = 429.0 / 30720.0 * bemt._SMALL_ROTATION ** 14  # the x**15 term over x
     assert omitted < 1.1e-19
