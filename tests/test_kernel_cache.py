@@ -29,3 +29,51 @@ def test_kernels_cache_under_the_source_hash(tmp_path):
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
     cache_dir, digest = out.stdout.split()
     assert cache_dir == str(tmp_path / "numba" / digest)
+
+
+def test_the_collector_is_paused_while_numba_compiles_and_resumed_after():
+    """The cyclic collector is off inside a compilation (seen from a kernel's typing, which
+    runs in it) and on again after it, also after a compilation that fails; nothing changes
+    for a process that had switched it off itself."""
+    code = """
+import gc
+import numba
+from numba.extending import overload
+import fowtsim._numerics.jit  # installs the listener
+
+seen = []
+def probe():
+    pass
+@overload(probe)
+def _probe():
+    seen.append(gc.isenabled())
+    return lambda: 1
+@numba.njit
+def uses_probe():
+    return probe()
+@numba.njit
+def fails(x):
+    return x.no_such_attribute
+assert gc.isenabled()
+assert uses_probe() == 1 and seen == [False], seen
+assert gc.isenabled()
+try:
+    fails(1.0)
+except numba.core.errors.TypingError:
+    pass
+else:
+    raise AssertionError("the kernel compiled")
+assert gc.isenabled()
+gc.disable()
+@numba.njit
+def other():
+    return 2
+assert other() == 2 and not gc.isenabled()
+print("ok")
+"""
+    env = dict(os.environ, FOWTSIM_PAUSE_GC_WHILE_COMPILING="on")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr
+    env["FOWTSIM_PAUSE_GC_WHILE_COMPILING"] = "off"
+    off = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert off.returncode != 0 and "[True]" in off.stderr  # the switch restores the collector's passes

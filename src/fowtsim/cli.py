@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import gc
 import logging
 import sys
 from pathlib import Path
@@ -36,6 +37,17 @@ def _progress(label: str):
 def _fail(exc: Exception) -> None:
     click.echo(f"fowtsim: error: {exc}", err=True)
     sys.exit(2)
+
+
+def _freeze_imported() -> None:
+    """Move every object made so far (the interpreter's, the imported modules', numba's
+    and xarray's) out of the cyclic collector's passes (``gc.freeze``): they live as long
+    as the process, and each full pass over them cost ~0.08 s. Measured 2026-12-25 with
+    ``gc.callbacks`` on ``fowtsim run examples/floating/dlc16_12mps_modified.yaml`` (the
+    kernels cached): its six full passes took 0.47 s, 0.20 s with the imports frozen, and
+    the collection at exit 0.16 s, 0.07 s. Called by the commands that run simulations, after
+    their imports; the library leaves a caller's collector alone."""
+    gc.freeze()
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -102,6 +114,8 @@ def steady(turbine_name: str, out_dir: Path, info: bool, n_radial: int, n_azimut
         return
     from fowtsim.cases.steady_study import steady_study
 
+    _freeze_imported()
+
     reference = None
     if turbine.name.startswith("IEA-15-240-RWT"):
         try:
@@ -151,6 +165,8 @@ def decay(dofs, platform_name, mass_preset, drag_model, mooring_model, dt, out_d
     """Free-decay tests: natural frequencies and damping ratios of the floating system."""
     from fowtsim.cases.platform_runs import decay_study
 
+    _freeze_imported()
+
     try:
         study = decay_study(list(dofs) or None, out_dir, platform=platform_name, mass_preset=mass_preset,
                             drag_model=drag_model, mooring_model=mooring_model, dt=dt,
@@ -181,6 +197,8 @@ def run(case_files: tuple[Path, ...], out_dir: Path, threads: int) -> None:
     statistics against wind speed per strategy."""
     from fowtsim.cases.runner import simulate
     from fowtsim.cases.schema import FixedTurbineCase, FloatingTurbineCase, load_case
+
+    _freeze_imported()
 
     try:
         cases = [(path, load_case(path)) for path in case_files]
@@ -228,6 +246,8 @@ def sweep(sweep_file: Path, out_dir: Path, workers: int, serial: bool, scheduler
     a case's name with other settings are refused, not reused). Writes sweep_summary.csv
     (one row per case)."""
     from fowtsim.cases.sweep import case_state, load_sweep, run_sweep
+
+    _freeze_imported()
 
     try:
         spec, cases = load_sweep(sweep_file)
@@ -298,6 +318,8 @@ def stability(strategies, winds, parameter, values_text, offset, duration, dt, m
     negative means the oscillation grows (the negative damping of Section 4.2.1).
     Writes stability_map.csv and stability_map.png."""
     from fowtsim.cases.stability import stability_cases, stability_map
+
+    _freeze_imported()
 
     if (parameter is None) != (values_text is None):
         raise click.BadParameter("give --parameter and --values together", param_hint="--parameter")
@@ -479,6 +501,8 @@ def reproduce(studies, quick, workers, scheduler, openfast_dir, out_dir, markdow
     embedded), OUT/report.md and OUT/report.json: the paper's printed values beside ours
     and each of its claims with a verdict (holds / does not hold / not comparable)."""
     from fowtsim.cases.reproduce import reproduce as run_reproduce
+
+    _freeze_imported()
 
     def progress(label: str, done: int, total: int) -> None:
         click.echo(f"{label}: {done}/{total} cases", err=True)

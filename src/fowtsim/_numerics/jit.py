@@ -12,17 +12,24 @@ word. So the cache lives in a folder keyed by a hash of every source file of fow
 the numba version (``$FOWTSIM_CACHE_DIR/numba/<hash>``, or ``~/.cache/fowtsim/numba/<hash>``):
 any change of the package compiles afresh. A ``NUMBA_CACHE_DIR`` the user sets is used as
 it is.
+
+Python's cyclic garbage collector is paused while numba compiles (module end): a
+compilation makes many objects, the collector's full passes walk the whole heap each time
+it has grown by a quarter, and in a compiling process those passes took 15-17 % of the
+time. ``FOWTSIM_PAUSE_GC_WHILE_COMPILING=off`` leaves the collector running.
 """
 
 from __future__ import annotations
 
 import functools
+import gc
 import hashlib
 import os
 from pathlib import Path
 from typing import Any, Callable
 
 import numba
+import numba.core.event
 import numba.extending
 
 
@@ -192,3 +199,37 @@ def dispatch_on_first(stub: Callable, implementations: dict[type, Callable], inl
 
     overload(stub, inline=inline)(select)
     return stub
+
+
+class _CyclicGCPausedWhileCompiling(numba.core.event.Listener):
+    """Python's cyclic collector off for the outermost numba compilation (the kernels it
+    calls compile inside it), back on after it, also when it raises.
+
+    A compilation builds the IR, types and LLVM modules of a kernel: many objects, some in
+    reference cycles, most freed once it ends. With the collector on, the heap's growth
+    during compilation (numba's types, the overloads, the linked libraries, all long-lived)
+    keeps triggering full passes over everything alive. Measured 2026-12-25 (AMD EPYC Zen 5,
+    2 vCPUs) with ``gc.callbacks``: ``tests/sim/test_floating.py`` with an empty kernel cache
+    spent 17-20 s of its 107-118 s in 52-64 full passes; a first ``fowtsim run`` of the DLC
+    1.6 hour 16.4 s of 113 s in 50. The cycles made during a compilation wait for the first
+    collection after it; numba compiles under its global lock, so the depth is one thread's.
+    """
+
+    def __init__(self) -> None:
+        self.depth = 0
+        self.resume = False
+
+    def on_start(self, event) -> None:
+        if self.depth == 0:
+            self.resume = gc.isenabled()
+            gc.disable()
+        self.depth += 1
+
+    def on_end(self, event) -> None:
+        self.depth -= 1
+        if self.depth == 0 and self.resume:
+            gc.enable()
+
+
+if cache_enabled("FOWTSIM_PAUSE_GC_WHILE_COMPILING"):
+    numba.core.event.register("numba:compile", _CyclicGCPausedWhileCompiling())
