@@ -42,7 +42,7 @@ def _fail(exc: Exception) -> None:
 def _freeze_imported() -> None:
     """Move every object made so far (the interpreter's, the imported modules', numba's
     and xarray's) out of the cyclic collector's passes (``gc.freeze``): they live as long
-    as the process, and each full pass over them cost ~0.08 s. Measured 2026-12-25 with
+    as the process, and every full pass walked them again. Measured 2026-12-25 with
     ``gc.callbacks`` on ``fowtsim run examples/floating/dlc16_12mps_modified.yaml`` (the
     kernels cached): its six full passes took 0.47 s, 0.20 s with the imports frozen, and
     the collection at exit 0.16 s, 0.07 s. Called by the commands that run simulations, after

@@ -210,7 +210,8 @@ class _CyclicGCPausedWhileCompiling(numba.core.event.Listener):
     during compilation (numba's types, the overloads, the linked libraries, all long-lived)
     keeps triggering full passes over everything alive. Measured 2026-12-25 (AMD EPYC Zen 5,
     2 vCPUs) with ``gc.callbacks``: ``tests/sim/test_floating.py`` with an empty kernel cache
-    spent 17-20 s of its 107-118 s in 52-64 full passes; a first ``fowtsim run`` of the DLC
+    spent 18.7-19.6 s of its 113-115 s in 52 full passes (5 passes, 0.53 s, in 90 s when
+    paused); a first ``fowtsim run`` of the DLC
     1.6 hour 16.4 s of 113 s in 50. The cycles made during a compilation wait for the first
     collection after it; numba compiles under its global lock, so the depth is one thread's.
     """
