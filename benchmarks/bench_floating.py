@@ -144,7 +144,7 @@ def end_to_end() -> dict:
         # empty disk caches (windIO parses, wind fields, schedules); the kernels' own cache kept
         env = dict(os.environ, FOWTSIM_CACHE_DIR=scratch, NUMBA_CACHE_DIR=numba.config.CACHE_DIR,
                    NUMBA_NUM_THREADS=str(THREADS))
-        command = [sys.executable, "-c", "from fowtsim.cli import main; main()", "run", str(case),
+        command = [sys.executable, "-c", "from fowtsim.cli import entry; entry()", "run", str(case),
                    "--threads", str(THREADS)]
         for key in ("end_to_end_s", "end_to_end_cached_s"):
             t0 = time.perf_counter()

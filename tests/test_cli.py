@@ -61,3 +61,35 @@ def test_the_public_api_is_lazy_and_runs_a_case_file(tmp_path):
     assert float(run.dataset.RotSpeed.mean()) > 7.0
     with pytest.raises(AttributeError, match="no attribute 'nonsense'"):
         fowtsim.nonsense
+
+
+def test_only_the_console_command_freezes_the_collectors_objects(tmp_path):
+    """The ``fowtsim`` command owns its process and moves its objects out of the cyclic
+    collector's passes (fowtsim.cli._freeze_imported); ``main`` called from Python, as here
+    with CliRunner, leaves the caller's collector as it was."""
+    import subprocess
+    import sys
+
+    case = tmp_path / "still.yaml"
+    case.write_text("name: still\nduration: 2\n")
+    code = """
+import gc, sys
+from click.testing import CliRunner
+from fowtsim.cli import entry, main
+case, out = sys.argv[1], sys.argv[2]
+result = CliRunner().invoke(main, ["run", case, "--out", out + "/a"])
+assert result.exit_code == 0, result.output
+print("frozen", gc.get_freeze_count())
+sys.argv = ["fowtsim", "run", case, "--out", out + "/b"]
+try:
+    entry()
+except SystemExit as stop:
+    assert stop.code in (0, None), stop.code
+print("frozen", gc.get_freeze_count())
+"""
+    done = subprocess.run([sys.executable, "-c", code, str(case), str(tmp_path)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    from_python, from_command = (int(line.split()[1]) for line in done.stdout.splitlines()
+                                 if line.startswith("frozen "))
+    assert from_python == 0 and from_command > 10000
+    assert (tmp_path / "b" / "still.nc").exists()

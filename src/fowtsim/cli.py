@@ -39,15 +39,21 @@ def _fail(exc: Exception) -> None:
     sys.exit(2)
 
 
+# set by entry(), the console command: only then is the process the CLI's own
+_OWN_PROCESS = False
+
+
 def _freeze_imported() -> None:
-    """Move every object made so far (the interpreter's, the imported modules', numba's
-    and xarray's) out of the cyclic collector's passes (``gc.freeze``): they live as long
-    as the process, and every full pass walked them again. Measured 2026-12-25 with
-    ``gc.callbacks`` on ``fowtsim run examples/floating/dlc16_12mps_modified.yaml`` (the
-    kernels cached): its six full passes took 0.47 s, 0.20 s with the imports frozen, and
-    the collection at exit 0.16 s, 0.07 s. Called by the commands that run simulations, after
-    their imports; the library leaves a caller's collector alone."""
-    gc.freeze()
+    """In the CLI's own process, move every object made so far (the interpreter's, the
+    imported modules', numba's and xarray's) out of the cyclic collector's passes
+    (``gc.freeze``): they live as long as the process, and every full pass walked them
+    again. Measured 2026-12-25 with ``gc.callbacks`` on ``fowtsim run
+    examples/floating/dlc16_12mps_modified.yaml`` (the kernels cached): its six full passes
+    took 0.47 s, 0.20 s with the imports frozen. Called by the commands that run simulations,
+    after their imports. :func:`main` called from Python (a script, ``CliRunner``) leaves
+    its caller's collector alone."""
+    if _OWN_PROCESS:
+        gc.freeze()
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -57,6 +63,22 @@ def main(verbose: bool) -> None:
     """fowtsim: coupled aero-hydro-mooring-servo simulation of floating wind turbines."""
     logging.basicConfig(level=logging.INFO if verbose else logging.WARNING,
                         format="%(levelname)s %(name)s: %(message)s")
+
+
+@main.result_callback()
+def _after_command(result, **_options) -> None:
+    # A command has written its results and the process only exits now: with everything
+    # frozen the interpreter's collections at exit skip it (a 120 s case's run 3.0-3.65 s
+    # against 3.57-3.85 s, alternated four times, 2026-12-25). The OS frees the memory;
+    # the files are closed and atexit's handlers (logging, temporary folders) still run.
+    _freeze_imported()
+
+
+def entry() -> None:
+    """The ``fowtsim`` console command: :func:`main` in a process of its own."""
+    global _OWN_PROCESS
+    _OWN_PROCESS = True
+    main()
 
 
 def _turbine_info(turbine) -> str:
@@ -525,4 +547,4 @@ def reproduce(studies, quick, workers, scheduler, openfast_dir, out_dir, markdow
 
 
 if __name__ == "__main__":  # pragma: no cover
-    main()
+    entry()
