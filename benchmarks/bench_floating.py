@@ -4,7 +4,10 @@ VolturnUS-S, Table 4 case 3 (DLC 1.6: IEC class B turbulence at 12 m/s, JONSWAP 
 Tp 13.1 s), one hour at dt = Tp / 200 = 0.0655 s, 50 x 36 sectors, Morison drag on the
 members, quasi-static lines, the modified controller on RAwind. Prints a JSON line last
 with ``real_time_factor`` and ``loop_s`` (the compiled time loop), ``setup_s`` (schedule,
-wind field, waves and hydrodynamics packing) and ``peak_memory_gb``; with
+wind field, waves and hydrodynamics packing) and ``peak_memory_gb`` (the process's peak: with
+an empty kernel cache it includes the compilation, whose cycles wait for the collector until
+it ends; 1.00-1.34 GB against 0.80 GB with the kernels cached on 2026-12-25, and ``setup_s``
+then includes the schedule's kernels' compilation: run it twice after an edit); with
 ``--dynamic-inflow`` the same hour also runs with the rotor's dynamic inflow (issue 12)
 and the line adds ``real_time_factor_dynamic_inflow`` and ``dynamic_inflow_cost`` (the
 loop's time with it over the time without, minus 1); with ``--unsteady-aero`` likewise
