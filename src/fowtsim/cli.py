@@ -329,12 +329,14 @@ def _numbers(text: str, option: str) -> list[float]:
               show_default=True, help="System mass preset.")
 @click.option("--rotor", nargs=2, type=click.IntRange(1, 500), default=(50, 36), show_default=True,
               help="N_r N_theta of the disk.")
+@click.option("--dofs", default=",".join(DOF_NAMES), show_default=True,
+              help="Platform DOFs that move (the others are held), comma-separated.")
 @click.option("--workers", default=2, show_default=True, type=click.IntRange(1, 256), help="Dask workers.")
 @click.option("--serial", is_flag=True, help="Run in this process.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
               default=Path("results/stability"), show_default=True, help="Output folder (resumed).")
-def stability(strategies, winds, parameter, values_text, offset, duration, dt, mass_preset, rotor, workers, serial,
-              out_dir) -> None:
+def stability(strategies, winds, parameter, values_text, offset, duration, dt, mass_preset, rotor, dofs, workers,
+              serial, out_dir) -> None:
     """Stability map: the damping ratio of the platform-pitch mode from coupled free
     decays in steady wind, over wind speed and strategy (and one controller parameter);
     negative means the oscillation grows (the negative damping of Section 4.2.1).
@@ -349,7 +351,8 @@ def stability(strategies, winds, parameter, values_text, offset, duration, dt, m
         cases = stability_cases([x.strip() for x in strategies.split(",") if x.strip()], _numbers(winds, "--winds"),
                                 parameter=parameter,
                                 values=_numbers(values_text, "--values") if values_text else (), offset_deg=offset,
-                                duration=duration, dt=dt, mass=mass_preset, rotor=tuple(rotor))
+                                duration=duration, dt=dt, mass=mass_preset, rotor=tuple(rotor),
+                                dofs=[x.strip() for x in dofs.split(",") if x.strip()])
     except _USER_ERRORS as exc:
         _fail(exc)
     with _progress("stability map") as progress:

@@ -16,6 +16,7 @@ import pytest
 import yaml
 from click.testing import CliRunner
 
+from fowtsim.cases.runner import simulate as fowtsim_simulate
 from fowtsim.cases.schema import load_case
 from fowtsim.cases.sweep import SweepCase, expand_sweep, folder_lock, run_sweep, Sweep
 from fowtsim.cli import main
@@ -194,6 +195,15 @@ def test_a_step_too_coarse_for_the_waves_is_refused_naming_the_limit(tmp_path):
     with pytest.raises(InputFileError, match=r"case.yaml.*dt 2.5 s is coarser than the wave period / 20 = 0.5 s"):
         load_case(_write(tmp_path, data))
     load_case(_write(tmp_path, {**data, "dt": "0.5 s"}))  # the limit itself is allowed
+
+
+def test_platform_dofs_that_are_not_dofs_or_repeat_are_refused_naming_the_key(tmp_path):
+    with pytest.raises(InputFileError, match=r"case.yaml.*dofs.*'surge'"):
+        load_case(_write(tmp_path, {**PLATFORM, "dofs": ["surge", "rol"]}))
+    with pytest.raises(InputFileError, match=r"case.yaml.*dofs must be distinct"):
+        load_case(_write(tmp_path, {**PLATFORM, "dofs": ["pitch", "pitch"]}))
+    held = fowtsim_simulate(load_case(_write(tmp_path, {**PLATFORM, "dofs": ["surge", "heave", "pitch"]})))
+    assert np.all(held.dataset.PtfmRoll.values == 0.0) and np.ptp(held.dataset.PtfmPitch.values) > 0.01
 
 
 def test_a_water_depth_the_mooring_does_not_reach_is_refused(tmp_path):

@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import csv
 
+import numpy as np
+
 from click.testing import CliRunner
 
 from fowtsim.cases.stability import stability_cases, stability_map
@@ -31,3 +33,24 @@ def test_conventional_pitch_control_tuned_above_the_platform_frequency_is_unstab
     table = stability_map(cases, tmp_path, serial=True, parameter="pitch_omega", plots=False)["table"]
     zeta = dict(zip(table["value"], table["damping_ratio"]))
     assert zeta[0.05] > 0.05 and zeta[0.3] < 0.0  # omega_des 0.3 rad/s > 0.22 rad/s (pitch)
+
+
+def test_a_map_with_roll_held_keeps_roll_at_zero_and_the_modified_pitch_damped(tmp_path):
+    """``--dofs`` holds the DOFs left out (ElastoDyn's DOF switches): with roll held, the
+    modified strategy's pitch decay at 24 m/s is damped (the paper: the negative damping
+    eliminated), the held roll exactly zero."""
+    out = tmp_path / "map"
+    result = CliRunner().invoke(main, ["stability", "--strategies", "modified", "--winds", "24", "--rotor", "20", "12",
+                                       "--duration", "300", "--dofs", "surge,sway,heave,pitch,yaw", "--serial",
+                                       "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    with open(out / "stability_map.csv") as fh:
+        (row,) = list(csv.DictReader(fh))
+    assert float(row["damping_ratio"]) > 0.005
+    import xarray as xr
+
+    with xr.open_dataset(next(out.glob("*.nc"))) as ds:
+        assert np.all(ds.PtfmRoll.values == 0.0) and np.all(ds.PtfmRVxi.values == 0.0)
+    bad = CliRunner().invoke(main, ["stability", "--winds", "24", "--dofs", "surge,rol", "--serial",
+                                    "--out", str(tmp_path / "bad")])
+    assert bad.exit_code != 0 and "dofs" in bad.output and "rol" in bad.output

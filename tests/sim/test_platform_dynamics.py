@@ -11,6 +11,7 @@ from fowtsim.hydro.frequency_domain import response_amplitude_operator
 from fowtsim.hydro.hydrostatics import gravity_stiffness
 from fowtsim.io.platforms import paper_table1_mass
 from fowtsim.mooring.quasistatic import mooring_stiffness
+from fowtsim.post.decay import decay_period_damping
 from fowtsim.sim.drivers import free_decay, simulate_platform, static_equilibrium
 from fowtsim.sim.platform import PlatformModel
 from fowtsim.waves import WaveRealisation
@@ -105,3 +106,35 @@ def test_equilibrium_is_level_with_the_papers_mass_and_pitched_by_the_rna_with_t
     c = _linear_stiffness(volturn, deck, qd)
     weight = volturn.mass.mass * volturn.hydro.gravity
     assert qd[4] == pytest.approx(weight * volturn.mass.center_of_mass[0] / c[4, 4], rel=0.1)
+
+
+def test_pitch_alone_decays_at_its_one_dof_period_and_held_dofs_do_not_move(volturn):
+    """Only pitch free (ElastoDyn's PtfmPDOF alone): the decay's period is the 1-DOF one,
+    2 pi sqrt((I55 + A55(w)) / C55), not the coupled mode's (surge-pitch coupling moves
+    that by 0.9 %); the held DOFs stay where they started, to the bit."""
+    model = PlatformModel.build(volturn, WaveRealisation.still_water(), dt=0.05, duration=300.0,
+                                free_dofs=("pitch",))
+    q_eq = static_equilibrium(model)
+    assert np.all(q_eq[[0, 1, 2, 3, 5]] == 0.0)
+    q0 = q_eq.copy()
+    q0[4] += np.deg2rad(4.0)
+    ds = simulate_platform(model, q0)
+    period, _, _ = decay_period_damping(ds.time.values, ds.PtfmPitch.values, np.rad2deg(q_eq[4]))
+    h, c, m = volturn.hydro, _linear_stiffness(volturn, model, q_eq), volturn.mass.matrix()
+    omega = 0.2
+    for _ in range(50):
+        omega = np.sqrt(c[4, 4] / (m[4, 4] + np.interp(omega, h.omega, h.added_mass[:, 4, 4])))
+    assert period == pytest.approx(2 * np.pi / omega, rel=0.002)
+    assert abs(period - _eigen_period(volturn, model, q_eq, 4)) > 0.005 * period
+    for name in ("PtfmSurge", "PtfmSway", "PtfmHeave", "PtfmRoll", "PtfmYaw", "PtfmTVxi", "PtfmRVxi"):
+        assert np.all(ds[name].values == ds[name].values[0]), name
+
+
+def test_free_dofs_are_named_and_checked(volturn):
+    from fowtsim.errors import ModelError
+
+    with pytest.raises(ModelError, match="free_dofs must be among"):
+        PlatformModel.build(volturn, WaveRealisation.still_water(), dt=0.1, duration=1.0, free_dofs=("pich",))
+    with pytest.raises(ModelError, match="distinct"):
+        PlatformModel.build(volturn, WaveRealisation.still_water(), dt=0.1, duration=1.0,
+                            free_dofs=("pitch", "pitch"))

@@ -50,7 +50,8 @@ def build_floating(case: FloatingTurbineCase, source: Path | None = None,
     try:
         model = PlatformModel.build(platform, waves, dt=dt, duration=case.duration, drag_model=case.hydro.drag,
                                     mooring_model=case.mooring.model, radiation_memory=case.hydro.radiation_memory,
-                                    strip_length=case.hydro.strip_length, mass=mass, wave_ramp=case.waves.ramp)
+                                    strip_length=case.hydro.strip_length, mass=mass, wave_ramp=case.waves.ramp,
+                                    free_dofs=tuple(case.dofs))
         controller = build_controller(case.control, dt, turbine, cs, source)
         sim = FloatingTurbine(turbine, model, disk, wind, controller, case.control.wind_signal,
                               thrust_ramp=case.thrust_ramp, moordyn_dt=case.mooring.moordyn_dt)

@@ -145,7 +145,7 @@ def run_platform_case(case: PlatformCase, out_dir: str | Path | None = None,
                                     drag_model=case.hydro.drag, mooring_model=case.mooring.model,
                                     radiation_memory=case.hydro.radiation_memory,
                                     strip_length=case.hydro.strip_length, mass=mass,
-                                    wave_ramp=case.waves.ramp)
+                                    wave_ramp=case.waves.ramp, free_dofs=tuple(case.dofs))
     except ModelError as exc:
         raise InputFileError(source, str(exc)) from None
     external = _external_series(case, model.n_steps, dt)

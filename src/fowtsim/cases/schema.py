@@ -30,8 +30,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from fowtsim.cases.units import Angle, Force, Length, Moment, Speed, Time
 from fowtsim.io.errors import InputFileError, require_file
-from fowtsim.model.choices import (BLADE_GEOMETRIES, CONTROL_STRATEGIES, DRAG_MODELS, HYDRO_DATABASES, INFLOW_MODELS,
-                                   MASS_PRESETS, MAX_MEAN_WIND_SPEED, MOORING_MODELS, TURBULENCE_CLASSES,
+from fowtsim.model.choices import (BLADE_GEOMETRIES, CONTROL_STRATEGIES, DOF_NAMES, DRAG_MODELS, HYDRO_DATABASES,
+                                   INFLOW_MODELS, MASS_PRESETS, MAX_MEAN_WIND_SPEED, MOORING_MODELS, TURBULENCE_CLASSES,
                                    TURBULENCE_PERIODS, UNSTEADY_AERO_MODELS, WAVE_KINDS, WIND_KINDS, WIND_SIGNALS)
 
 
@@ -148,9 +148,14 @@ class PlatformCase(_Strict):
     initial: Initial = Initial()
     external_load: ExternalLoad = ExternalLoad()
     output: Output = Output()
+    dofs: list[Literal[DOF_NAMES]] = Field(
+        list(DOF_NAMES), description="the platform DOFs that move (ElastoDyn's PtfmSgDOF .. PtfmYDOF); the others "
+                                     "are held at their initial offset from the equilibrium of the free ones")
 
     @model_validator(mode="after")
     def _check(self) -> PlatformCase:
+        if len(set(self.dofs)) != len(self.dofs):
+            raise ValueError(f"dofs must be distinct, got {self.dofs}")
         if self.dt != "auto" and not self.dt > 0:
             raise ValueError(f"dt must be > 0 s, got {self.dt}")
         if self.water_depth is not None and not self.water_depth > 0:

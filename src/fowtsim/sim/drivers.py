@@ -47,11 +47,26 @@ def static_equilibrium(model: PlatformModel, external: np.ndarray | None = None)
         hydro = model.platform.hydro
         lines = QuasiStaticLines.from_system(model.platform.mooring, hydro.water_density, hydro.gravity)
     scale = np.array([1e5, 1e5, 1e6, 1e8, 1e8, 1e8])
-    sol = root(lambda q: static_loads(model, q, external, lines) / scale, np.zeros(6), method="hybr",
-               options={"xtol": 1e-12})
+    free = [DOF_NAMES.index(d) for d in model.free_dofs]
+    if len(free) == 6:
+        sol = root(lambda q: static_loads(model, q, external, lines) / scale, np.zeros(6), method="hybr",
+                   options={"xtol": 1e-12})
+    elif not free:
+        return np.zeros(6)
+    else:  # the held DOFs stay at zero; their constraint loads balance the rest
+        def residual(qf):
+            q = np.zeros(6)
+            q[free] = qf
+            return static_loads(model, q, external, lines)[free] / scale[free]
+
+        sol = root(residual, np.zeros(len(free)), method="hybr", options={"xtol": 1e-12})
     if not sol.success:
         raise SimulationError(f"static equilibrium not found: {sol.message}")
-    return sol.x
+    if len(free) == 6:
+        return sol.x
+    q = np.zeros(6)
+    q[free] = sol.x
+    return q
 
 
 def _dataset(model: PlatformModel, it: PlatformIntegrator, n_done: int, meta: dict) -> xr.Dataset:

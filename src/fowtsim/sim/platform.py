@@ -165,16 +165,19 @@ class PlatformModel:
     strip_velocity: np.ndarray
     lines: QuasiStaticLines
     wave_scale: np.ndarray
+    free_dofs: tuple[str, ...] = DOF_NAMES
 
     @staticmethod
     def build(platform: Platform, waves: WaveRealisation, *, dt: float, duration: float,
               drag_model: str = "members", mooring_model: str = "quasi-static",
               radiation_memory: float = 60.0, strip_length: float = 2.0,
-              mass=None, wave_ramp: float = 0.0) -> PlatformModel:
+              mass=None, wave_ramp: float = 0.0, free_dofs=DOF_NAMES) -> PlatformModel:
         """Pack a platform, a sea state and the model choices for the compiled loop.
 
         ``wave_ramp`` [s]: the excitation and the wave kinematics are ramped in with a
         smooth (1 - cos)/2 over this time, so a run starts without a transient kick.
+        ``free_dofs``: the DOFs that move (ElastoDyn's PtfmSgDOF .. PtfmYDOF); the others
+        are held where a run starts them (:func:`free_dof_inverse_mass`).
         """
         if drag_model not in DRAG_MODELS:
             raise ModelError(f"drag model must be one of {DRAG_MODELS}, got {drag_model!r}")
@@ -211,11 +214,12 @@ class PlatformModel:
             lines = QuasiStaticLines.empty()
         return PlatformModel(
             platform=platform, waves=waves, dt=dt, n_steps=n_steps, drag_model=drag_model,
-            mooring_model=mooring_model, inv_mass=np.linalg.inv(m_total), body=body, extra=extra,
+            mooring_model=mooring_model, inv_mass=free_dof_inverse_mass(m_total, free_dofs), body=body,
+            extra=extra,
             excitation=ExcitationComponents.build(hydro, waves),
             radiation=RadiationMemory.build(hydro, dt, radiation_memory),
             strips=strips, strip_velocity=np.ascontiguousarray(strip_velocity), lines=lines,
-            wave_scale=wave_scale,
+            wave_scale=wave_scale, free_dofs=tuple(free_dofs),
         )
 
     def packed(self) -> PlatformArrays:
@@ -226,6 +230,27 @@ class PlatformModel:
             RadiationArrays(r.kernel, r.row, r.col, *r.by_force_row()),
             DragArrays(s.position, s.axis, s.section_a, s.section_b, s.coefficient, self.strip_velocity),
             (m.anchor, m.fairlead, m.properties))
+
+
+def free_dof_inverse_mass(m_total: np.ndarray, free_dofs=DOF_NAMES) -> np.ndarray:
+    """The (6, 6) matrix that maps the loads to the accelerations when only ``free_dofs``
+    move: the inverse of M + A_inf's block over the free DOFs, zero in the rows and columns
+    of the held ones (their constraint loads take up the coupling, so the free DOFs obey
+    M_ff a_f = F_f). All six free: the inverse of the whole matrix."""
+    free = [DOF_NAMES.index(d) if d in DOF_NAMES else _bad_dof(d) for d in free_dofs]
+    if len(set(free)) != len(free):
+        raise ModelError(f"free_dofs must be distinct, got {tuple(free_dofs)}")
+    if len(free) == 6:
+        return np.linalg.inv(m_total)
+    inv = np.zeros((6, 6))
+    if free:
+        block = np.ix_(free, free)
+        inv[block] = np.linalg.inv(m_total[block])
+    return inv
+
+
+def _bad_dof(name) -> int:
+    raise ModelError(f"free_dofs must be among {', '.join(DOF_NAMES)}, got {name!r}")
 
 
 class LoadWork(NamedTuple):
