@@ -277,6 +277,33 @@ def test_an_output_folder_that_cannot_be_written_is_named_before_anything_runs(t
     assert "results/run: output folder is not writable" in result.output and "Traceback" not in result.output
 
 
+def test_workers_checking_one_output_folder_at_once_do_not_fail_each_other(tmp_path):
+    """A sweep's workers start their first cases together and each checks the folder is
+    writable; with one shared check file a worker's clean-up found it gone and its case
+    failed "not writable: No such file or directory" (the first case of two sweeps of a
+    full reproduce on 2026-12-25)."""
+    import threading
+
+    from fowtsim.io.results import check_writable
+
+    errors = []
+
+    def check_many():
+        for _ in range(100):
+            try:
+                check_writable(tmp_path / "out")
+            except Exception as exc:  # noqa: BLE001 - every failure is the finding
+                errors.append(exc)
+
+    threads = [threading.Thread(target=check_many) for _ in range(6)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert errors == []
+    assert not any((tmp_path / "out").iterdir())  # and no check file left behind
+
+
 def test_a_failed_write_names_the_file_and_leaves_nothing(tmp_path, monkeypatch):
     import xarray as xr
 

@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import csv
 import datetime as _dt
+import os
 import re
+import uuid
 from importlib import metadata
 from pathlib import Path
 
@@ -52,13 +54,17 @@ def write_results(ds: xr.Dataset, path: str | Path) -> Path:
 
 def check_writable(folder: str | Path) -> Path:
     """Make ``folder`` and check a file can be written in it, before anything runs (a
-    read-only or missing disk found after an hour of simulation loses the hour)."""
+    read-only or missing disk found after an hour of simulation loses the hour). The check
+    file's name is this call's own: a sweep's workers check one folder at the same moment,
+    and with one shared name a worker's unlink found the file already gone and its case
+    failed as "not writable"."""
     out = Path(folder)
     try:
         out.mkdir(parents=True, exist_ok=True)
-        with atomic_path(out / ".fowtsim-write-check") as tmp:
+        check = out / f".fowtsim-write-check.{os.getpid()}.{uuid.uuid4().hex}"
+        with atomic_path(check) as tmp:
             Path(tmp).write_bytes(b"ok")
-        (out / ".fowtsim-write-check").unlink()
+        check.unlink()
     except OSError as exc:
         raise InputFileError(out, f"output folder is not writable: {exc.strerror or exc}") from None
     return out
