@@ -18,6 +18,7 @@ from fowtsim.model.choices import DOF_NAMES
 from fowtsim.model.turbine import Turbine
 from fowtsim.post.damping import harmonic_damping
 from fowtsim.sim.floating import harmonic_motion, imposed_motion
+from fowtsim.sim.state import ROTOR_LOAD_CHANNELS
 from fowtsim.wind.field import steady_field
 
 # the paper's Fig. 14: surge 1 m at 0.1 Hz, pitch 1 deg at 0.036 Hz about the system's CoM
@@ -64,7 +65,7 @@ def imposed_motion_study(turbine: Turbine, wind_speed: float = 12.0, *, motions=
     return study
 
 
-LOAD_CHANNELS = ("RotFxi", "RotFyi", "RotFzi", "RotMxi", "RotMyi", "RotMzi")  # kN, kN m, by DOF
+LOAD_CHANNELS = tuple(c.name for c in ROTOR_LOAD_CHANNELS)  # the rotor's loads by DOF, kN and kN m
 
 
 @dataclass

@@ -47,24 +47,19 @@ def static_equilibrium(model: PlatformModel, external: np.ndarray | None = None)
         hydro = model.platform.hydro
         lines = QuasiStaticLines.from_system(model.platform.mooring, hydro.water_density, hydro.gravity)
     scale = np.array([1e5, 1e5, 1e6, 1e8, 1e8, 1e8])
-    free = [DOF_NAMES.index(d) for d in model.free_dofs]
-    if len(free) == 6:
-        sol = root(lambda q: static_loads(model, q, external, lines) / scale, np.zeros(6), method="hybr",
-                   options={"xtol": 1e-12})
-    elif not free:
-        return np.zeros(6)
-    else:  # the held DOFs stay at zero; their constraint loads balance the rest
-        def residual(qf):
-            q = np.zeros(6)
-            q[free] = qf
-            return static_loads(model, q, external, lines)[free] / scale[free]
+    free = [DOF_NAMES.index(d) for d in model.free_dofs]  # the held DOFs stay at zero
+    q = np.zeros(6)
+    if not free:
+        return q
 
-        sol = root(residual, np.zeros(len(free)), method="hybr", options={"xtol": 1e-12})
+    def residual(q_free):
+        pose = np.zeros(6)
+        pose[free] = q_free
+        return static_loads(model, pose, external, lines)[free] / scale[free]
+
+    sol = root(residual, np.zeros(len(free)), method="hybr", options={"xtol": 1e-12})
     if not sol.success:
         raise SimulationError(f"static equilibrium not found: {sol.message}")
-    if len(free) == 6:
-        return sol.x
-    q = np.zeros(6)
     q[free] = sol.x
     return q
 

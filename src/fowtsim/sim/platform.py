@@ -237,7 +237,10 @@ def free_dof_inverse_mass(m_total: np.ndarray, free_dofs=DOF_NAMES) -> np.ndarra
     move: the inverse of M + A_inf's block over the free DOFs, zero in the rows and columns
     of the held ones (their constraint loads take up the coupling, so the free DOFs obey
     M_ff a_f = F_f). All six free: the inverse of the whole matrix."""
-    free = [DOF_NAMES.index(d) if d in DOF_NAMES else _bad_dof(d) for d in free_dofs]
+    for d in free_dofs:
+        if d not in DOF_NAMES:
+            raise ModelError(f"free_dofs must be among {', '.join(DOF_NAMES)}, got {d!r}")
+    free = [DOF_NAMES.index(d) for d in free_dofs]
     if len(set(free)) != len(free):
         raise ModelError(f"free_dofs must be distinct, got {tuple(free_dofs)}")
     if len(free) == 6:
@@ -247,10 +250,6 @@ def free_dof_inverse_mass(m_total: np.ndarray, free_dofs=DOF_NAMES) -> np.ndarra
         block = np.ix_(free, free)
         inv[block] = np.linalg.inv(m_total[block])
     return inv
-
-
-def _bad_dof(name) -> int:
-    raise ModelError(f"free_dofs must be among {', '.join(DOF_NAMES)}, got {name!r}")
 
 
 class LoadWork(NamedTuple):
