@@ -709,7 +709,9 @@ class Dlc16Study(Study):
             verdict(all(math.isfinite(x) and x < paper.OVERSPEED_THRESHOLD for x in mod)),
             "modified, per seed: " + "; ".join(f"{v:g} m/s {_fmt(over[('modified', v)])}" for v in winds),
             f"The overspeed grows with the wind speed with the hull's small pitch damping ({NOTES}, 'Hydrodynamic "
-            "pitch damping is small'); issue 10."))
+            "pitch damping is small'); at 20 m/s the hour's maximum is a chaotic statistic (an initial pitch 1e-6 deg "
+            f"different moved seed 2's by 0.017, another host's last bits by up to 0.12: {NOTES}, 'Above 22 m/s: a "
+            "roll-pitch mode'); issue 10."))
         high = [v for v in winds if v > 16.0]
         ck = [x for v in high for x in over[("const_kbeta", v)]]
         report.claims.append(Claim(
@@ -955,7 +957,9 @@ class StabilityStudy(Study):
                 "Section 4.2.1 ('eliminates the negative damping'); issue 10's target", verdict(not bad),
                 f"zeta {min(zeta[(s, v)] for v in from_rated):.4f} .. {max(zeta[(s, v)] for v in from_rated):.4f}; "
                 f"not positive at {bad or 'none'}",
-                f"{NOTES}, 'Stability map'" if s == "modified" else ""))
+                f"{NOTES}, 'Stability map' and 'Above 22 m/s: a roll-pitch mode': the decays that grow are a mode of "
+                "roll and pitch together; with roll held (fowtsim stability --dofs surge,sway,heave,pitch,yaw) the "
+                "pitch mode is damped at every speed" if s == "modified" else ""))
         for f in result["files"]:
             if Path(f).suffix == ".png":
                 report.figures.append(Figure(Path(f), "Damping ratio of the platform-pitch mode against wind speed"))
