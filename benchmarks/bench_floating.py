@@ -31,7 +31,13 @@ parsed the windIO files (3.5 s less for a first run, 1.1 s for a later one, on t
 2026-12-22). With ``--threads N`` (issue 15) the disk's
 stations are solved on N threads: the hour also runs on one thread in the same process
 and the line adds ``threads``, ``loop_s_one_thread`` and ``thread_speedup`` (the
-one-thread loop's time over the N-thread one); the end-to-end runs use N threads.
+one-thread loop's time over the N-thread one); the end-to-end runs use N threads. With
+``--threads N --pairs K`` the two loops alternate K times (N threads, one thread, N, ...) and
+the line adds ``thread_speedup_pairs`` (each pair's ratio), ``thread_speedup_median`` and
+``thread_speedup_best`` (the fastest one-thread loop over the fastest N-thread one): on this
+shared host each vCPU's speed moves by up to 2x within minutes, on its own
+(docs/developer.md, 2026-12-25, "Two threads: where the step goes"), so a single pair's
+ratio says more about the host than about the code.
 """
 
 from __future__ import annotations
@@ -99,8 +105,19 @@ def main() -> dict:
               "drag_strips": int(model.strips.n_strips),
               "pitch_std_deg": float(ds.PtfmPitch.sel(time=slice(300, None)).std())}
     if THREADS > 1:
-        loop_one, _ = simulate(model, disk.with_threads(1))
-        result.update(threads=THREADS, loop_s_one_thread=loop_one, thread_speedup=loop_one / loop_s)
+        # pairs of loops, one thread then N, one after the other: each vCPU of this shared host
+        # slows by up to 2x for minutes on its own, so one pair's ratio carries the drift
+        one_loops, threaded_loops = [], [loop_s]
+        for pair in range(PAIRS):
+            one_loops.append(simulate(model, disk.with_threads(1))[0])
+            if pair + 1 < PAIRS:
+                threaded_loops.append(simulate(model, threaded)[0])
+        ratios = [one / many for one, many in zip(one_loops, threaded_loops)]
+        result.update(threads=THREADS, loop_s_one_thread=one_loops[0], thread_speedup=ratios[0])
+        if PAIRS > 1:
+            result.update(thread_speedup_pairs=ratios, thread_speedup_median=float(np.median(ratios)),
+                          thread_speedup_best=min(one_loops) / min(threaded_loops),
+                          loop_s_one_thread_runs=one_loops, loop_s_threaded_runs=threaded_loops)
     # the rotor's unsteady models, each on the same hour when asked for: the loop's cost over the
     # quasi-steady one, the median over PAIRS pairs of loops run one after the other (the host's
     # speed drifts by more than the cost between runs minutes apart)
