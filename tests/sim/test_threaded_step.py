@@ -40,8 +40,11 @@ def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15):
     op = schedule.operating_point(12.0)
     runs, shares = {}, {}
     for inflow in INFLOWS:
-        for threads in (1, 2):
-            set_threads(threads)
+        # (pool, disk): one thread; two; a two-thread disk on a pool of one, where numba runs
+        # the packets one after the other, so the first finds the second's block of stations
+        # not yet sampled and samples those stations itself
+        for pool, threads in ((1, 1), (2, 2), (1, 2)):
+            set_threads(pool)
             try:
                 d = disk.with_inflow(DynamicInflow(inflow)).with_threads(threads)
                 sim = FloatingTurbine(iea15, model, d, field, PaperController(iea15, cs, strategy("modified"), dt),
@@ -50,17 +53,20 @@ def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15):
                 ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q0)
             finally:
                 set_threads(1)
-            runs[inflow, threads] = ds
-            shares[inflow, threads] = sim.last_share_out
+            runs[inflow, pool, threads] = ds
+            shares[inflow, pool, threads] = sim.last_share_out
     for inflow in INFLOWS:
-        one, two = runs[inflow, 1], runs[inflow, 2]
-        assert set(one.data_vars) == set(two.data_vars)
-        for name in one.data_vars:
-            np.testing.assert_array_equal(one[name].values, two[name].values, err_msg=f"{inflow} {name}")
+        one = runs[inflow, 1, 1]
+        for key in ((inflow, 2, 2), (inflow, 1, 2)):
+            two = runs[key]
+            assert set(one.data_vars) == set(two.data_vars)
+            for name in one.data_vars:
+                np.testing.assert_array_equal(one[name].values, two[name].values, err_msg=f"{key} {name}")
         assert float(one.PtfmPitch.std()) > 0.05  # the platform moved: the held loads mattered
-        from_hub, from_tip = shares[inflow, 2]
+        from_hub, from_tip = shares[inflow, 2, 2]
         assert from_hub + from_tip == 12 and from_hub >= 0 and from_tip >= 0
-        assert shares[inflow, 1] is None
+        assert shares[inflow, 1, 2] == (12, 0)  # one thread in turn: the first packet took them all
+        assert shares[inflow, 1, 1] is None
 
 
 @njit(parallel=True)

@@ -58,7 +58,7 @@ from fowtsim.sim.state import C_WIND_OP, FLOATING_ROTOR_CHANNELS as ROTOR_CHANNE
 from fowtsim.sim.state import N_ROTOR_RECORD, N_TURBINE_STATE as N_STATE, OMEGA, PLATFORM_CHANNELS, ROTOR_LOAD_CHANNELS
 from fowtsim.sim.state import PLATFORM_ACCELERATION_CHANNELS, channel_variables, rotor_channels
 from fowtsim.sim.structure import body_accelerations, structural_channels
-from fowtsim.wind.field import WindField
+from fowtsim.wind.field import SampleWork, WindField
 
 MAX_ROTOR_SPEED = 10.0  # rad/s: beyond this the rotor has run away
 
@@ -97,8 +97,9 @@ def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz
                                weights, wind, omega, pitch, disk, memory, t, step, y_pred, rad, exc, vel_hist, head,
                                held, drag, mooring, hv, loads, claims, terms):
     """The rotor's stations (their sector points posed, :func:`fowtsim.sim.rotor.pose_points`
-    at pose q and rates v, their wind, :func:`fowtsim.sim.rotor.station_inflow`, then their
-    warm BEMT and, with ``terms``, their loads, :func:`fowtsim.aero.rotor.store_station_loads`)
+    at pose q and rates v, their wind, :func:`fowtsim.sim.rotor.station_inflow`, each
+    thread's block of stations in one pass first, then their warm BEMT and, with ``terms``,
+    their loads, :func:`fowtsim.aero.rotor.store_station_loads`)
     and the platform's loads that need only the prediction ``y_pred`` (the hydrodynamic
     held loads, :func:`hydro_held_loads`, into ``held``; the drag strips' and the mooring
     lines' forces, :func:`fowtsim.sim.platform.point_forces`, into ``loads``, the lines
@@ -118,10 +119,22 @@ def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz
     thread that finished first waited at the region's end for 5 % of the step (2026-12-22)."""
     n_r = disk.r.shape[0]
     n_t = disk.e_t.shape[0]
+    n_blocks = disk.threads
     claims[0] = 0
     claims[1] = 0
+    for b in range(n_blocks):
+        claims[2 + b] = 0
     n_eval = 0
     for packet in prange(disk.threads):
+        # the thread's own block of stations (the first thread's at the hub) posed and
+        # sampled in one pass first: one station's 36 points a call overlapped their
+        # gathers less (about 150 ns a station more, 2026-12-25)
+        lo = packet * n_r // n_blocks
+        hi = (packet + 1) * n_r // n_blocks
+        pose_points(lo * n_t, hi * n_t, q, v, body_points, platform_rot, sector_xyz, sector_vel)
+        station_inflow(lo, hi, t, grid, sector_xyz, sector_vel, rot, wind_in,
+                       SampleWork(offsets[lo * n_t:hi * n_t], weights[:, lo * n_t:hi * n_t]), wind)
+        fetch_add(claims, 2 + packet, 1)  # published after its writes (a sequentially consistent add)
         if packet == 0:
             hydro_held_loads(t, step, y_pred, rad, exc, vel_hist, head, held)
             loads.converged[0] = point_forces(step, y_pred, drag, mooring, hv, loads)
@@ -132,8 +145,18 @@ def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz
                 from_hub += 1
             else:
                 i = n_r - 1 - fetch_add(claims, 1, 1)
-            pose_points(i * n_t, (i + 1) * n_t, q, v, body_points, platform_rot, sector_xyz, sector_vel)
-            station_inflow(i, t, grid, sector_xyz, sector_vel, rot, wind_in, offsets, weights, wind)
+            owner = 0  # the block station i is in: block b starts at b n_r // n_blocks
+            while (owner + 1) * n_r // n_blocks <= i:
+                owner += 1
+            if owner != packet and fetch_add(claims, 2 + owner, 0) == 0:
+                # its block's thread has not sampled it yet (a late start, or numba running
+                # the packets one after another): pose and sample it here, never wait. The
+                # block's thread may be writing the same points meanwhile: the same values,
+                # and the interpolation's scratch is this station's own (the block's reuses
+                # a row of its weights for the time coordinate before it writes the weight)
+                pose_points(i * n_t, (i + 1) * n_t, q, v, body_points, platform_rot, sector_xyz, sector_vel)
+                station_inflow(i, i + 1, t, grid, sector_xyz, sector_vel, rot, wind_in,
+                               SampleWork(np.empty(n_t, np.int64), np.empty((5, n_t))), wind)
             n_eval += solve_one_station(i, i, wind, omega, pitch, disk, memory, True)
             if terms:
                 store_station_loads(i, disk, memory.sectors, memory.work)

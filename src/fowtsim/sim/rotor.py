@@ -64,7 +64,8 @@ class RotorWork(NamedTuple):
     hub: np.ndarray           # (6,) hub loads Fx, Fy, Fz, Mx, My, Mz, shaft frame, about the apex [N, N m]
     azimuth: np.ndarray       # (3,) rotor azimuth of blade 1 [rad], the time [s] and rotor speed [rad/s] it was set at
     root: np.ndarray          # (6,) aerodynamic root moments in-plane, out-of-plane of blades 1-3 [N m]
-    # (2,) int64: a threaded turbine step's claims of stations, all and those from the tip
+    # (2 + threads,) int64: a threaded turbine step's claims of stations, all and those from
+    # the tip, then whether each thread's block of stations has its inflow
     # (fowtsim.sim.floating.stations_beside_held_loads)
     claims: np.ndarray
 
@@ -102,7 +103,7 @@ def rotor_arrays(disk: RotorDisk, wind: WindField, shaft_body: np.ndarray, apex_
                                  np.empty((3, 3)))
     work = RotorWork(np.empty((n_pts, 3)), sample_work(n_pts), np.empty((1, 3)), sample_work(1),
                      np.empty((disk.n_radial, disk.n_azimuth, 3)), np.zeros(6), np.zeros(3), np.full(6, np.nan),
-                     np.zeros(2, np.int64))
+                     np.zeros(2 + max(disk.threads, 1), np.int64))
     return RotorArrays(wind.grid(), disk.arrays(), BemtState.empty(disk).memory(), disk.inflow_state(),
                        disk.airfoil_state(), geometry, kinematics, work)
 
@@ -156,15 +157,16 @@ def _shaft_inflow(i, wind_in, sector_vel, rot, wind_shaft):
 
 
 @njit(inline="always")
-def station_inflow(i, t, grid, sector_xyz, sector_vel, rot, wind_in, offsets, weights, wind_shaft):
-    """:func:`rotor_inflow` for station i's sectors only (the points i N_theta .. (i + 1)
-    N_theta - 1): their free wind and relative inflow in the shaft frame, the same numbers
-    point by point, for a threaded step that samples each station beside its solve."""
+def station_inflow(first, end, t, grid, sector_xyz, sector_vel, rot, wind_in, sample, wind_shaft):
+    """:func:`rotor_inflow` for the sectors of stations ``first`` .. ``end - 1`` only (the
+    points first N_theta .. end N_theta - 1, ``sample`` a :class:`SampleWork` for just
+    those points): their free wind and relative inflow in the shaft frame, the same numbers
+    point by point, for a threaded step that samples a block of stations, or one station,
+    beside the solves."""
     n_t = wind_shaft.shape[1]
-    p0 = i * n_t
-    p1 = p0 + n_t
-    sample_field(grid, t, sector_xyz[:, p0:p1], wind_in[p0:p1], SampleWork(offsets[p0:p1], weights[:, p0:p1]))
-    _shaft_inflow(i, wind_in, sector_vel, rot, wind_shaft)
+    sample_field(grid, t, sector_xyz[:, first * n_t:end * n_t], wind_in[first * n_t:end * n_t], sample)
+    for i in range(first, end):
+        _shaft_inflow(i, wind_in, sector_vel, rot, wind_shaft)
 
 
 @njit(inline="always")
