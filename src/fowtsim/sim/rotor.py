@@ -256,8 +256,8 @@ def rotor_pose(q, v, geometry, kinematics):
 def rotor_frame(q, v, geometry, kinematics):
     """The part of :func:`rotor_pose` that is not per sector point: the platform rotation
     (``kinematics.platform_rot``), the apex's position and velocity and the shaft frame;
-    a threaded step poses the points of each station beside its solve
-    (:func:`pose_points`)."""
+    a threaded step has each thread pose the points of its own block of stations
+    (:func:`pose_points`) before the solves."""
     apex_body, shaft_body = geometry.apex_body, geometry.shaft_body
     hub_xyz, hub_vel, rot, platform_rot = (kinematics.hub_xyz, kinematics.hub_vel, kinematics.rot,
                                            kinematics.platform_rot)
