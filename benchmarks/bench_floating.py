@@ -37,7 +37,10 @@ the line adds ``thread_speedup_pairs`` (each pair's ratio), ``thread_speedup_med
 ``thread_speedup_best`` (the fastest one-thread loop over the fastest N-thread one): on this
 shared host each vCPU's speed moves by up to 2x within minutes, on its own
 (docs/developer.md, 2026-12-25, "Two threads: where the step goes"), so a single pair's
-ratio says more about the host than about the code.
+ratio says more about the host than about the code. ``--parallel-region step`` runs the
+threaded loops with one parallel region a step (``FloatingTurbine.parallel_region``, the
+threaded loop before 2026-12-25) instead of one a chunk of steps (``loop``, the default);
+the line then says ``parallel_region``.
 """
 
 from __future__ import annotations
@@ -50,6 +53,7 @@ import time
 
 THREADS = int(sys.argv[sys.argv.index("--threads") + 1]) if "--threads" in sys.argv else 1
 PAIRS = int(sys.argv[sys.argv.index("--pairs") + 1]) if "--pairs" in sys.argv else 1
+REGION = sys.argv[sys.argv.index("--parallel-region") + 1] if "--parallel-region" in sys.argv else "loop"
 os.environ.setdefault("NUMBA_NUM_THREADS", str(THREADS))
 
 import numpy as np  # noqa: E402
@@ -84,7 +88,8 @@ def main() -> dict:
 
     def simulate(model, rotor_disk=disk):
         controller = PaperController(turbine, cs, strategy("modified"), dt)
-        sim = FloatingTurbine(turbine, model, rotor_disk, field, controller, "rotor_average", thrust_ramp=60.0)
+        sim = FloatingTurbine(turbine, model, rotor_disk, field, controller, "rotor_average", thrust_ramp=60.0,
+                              parallel_region=REGION)
         q0 = sim.steady_pose(op.rotor_speed, op.pitch, op.generator_torque, iterations=0)
         t1 = time.perf_counter()
         ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q0)
@@ -113,7 +118,8 @@ def main() -> dict:
             if pair + 1 < PAIRS:
                 threaded_loops.append(simulate(model, threaded)[0])
         ratios = [one / many for one, many in zip(one_loops, threaded_loops)]
-        result.update(threads=THREADS, loop_s_one_thread=one_loops[0], thread_speedup=ratios[0])
+        result.update(threads=THREADS, parallel_region=REGION, loop_s_one_thread=one_loops[0],
+                      thread_speedup=ratios[0])
         if PAIRS > 1:
             result.update(thread_speedup_pairs=ratios, thread_speedup_median=float(np.median(ratios)),
                           thread_speedup_best=min(one_loops) / min(threaded_loops),

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from fowtsim._numerics import fetch_add, njit, prange, set_threads
+from fowtsim.errors import ModelError
 
 # the dynamic inflow reads the stations after they are solved, as the quasi-steady rotor does:
 # one of them keeps the test short (each is a compilation of the threaded loop)
@@ -19,7 +20,10 @@ needs_two = pytest.mark.skipif(int(numba.config.NUMBA_NUM_THREADS) < 2, reason="
 
 
 @needs_two
-def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15):
+def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15, monkeypatch):
+    import time
+
+    import fowtsim.sim.floating as floating
     from fowtsim.aero.dynamic_inflow import DynamicInflow
     from fowtsim.cases.control_study import control_schedule
     from fowtsim.control.strategies import PaperController, strategy
@@ -38,35 +42,58 @@ def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15):
                                               depth=platform.water_depth)
     model = PlatformModel.build(platform, waves, dt=dt, duration=duration, wave_ramp=10.0)
     op = schedule.operating_point(12.0)
+    helper = floating.team_helper
+
+    def late_helper(h, team, platform, state, rotor, work):  # joins some 50 steps into each chunk
+        head, seen, give_up = state.counters[1], 0, time.perf_counter() + 2.0
+        while seen < 50 and time.perf_counter() < give_up:
+            if state.counters[1] != head:  # the radiation memory's ring advances every step
+                head, seen = state.counters[1], seen + 1
+        return helper(h, team, platform, state, rotor, work)
+
+    # (pool, disk threads, parallel region, the team's helper): one thread; two in a
+    # region a step; a two-thread disk on a pool of one, where numba runs the packets one
+    # after the other, so the first finds the second's block of stations not yet sampled
+    # and samples those stations itself; the team of the whole loop; a team whose helper
+    # never joins a step (the lead must not wait for it) and one whose helper starts late
+    configs = {"one": (1, 1, "loop", helper), "step": (2, 2, "step", helper), "step, pool of one": (1, 2, "step", helper),
+               "team": (2, 2, "loop", helper), "team, no helper": (2, 2, "loop", lambda *args: None),
+               "team, late helper": (2, 2, "loop", late_helper)}
     runs, shares = {}, {}
     for inflow in INFLOWS:
-        # (pool, disk): one thread; two; a two-thread disk on a pool of one, where numba runs
-        # the packets one after the other, so the first finds the second's block of stations
-        # not yet sampled and samples those stations itself
-        for pool, threads in ((1, 1), (2, 2), (1, 2)):
+        for name, (pool, threads, region, team_helper) in configs.items():
             set_threads(pool)
+            monkeypatch.setattr(floating, "team_helper", team_helper)
             try:
                 d = disk.with_inflow(DynamicInflow(inflow)).with_threads(threads)
                 sim = FloatingTurbine(iea15, model, d, field, PaperController(iea15, cs, strategy("modified"), dt),
-                                      "rotor_average", thrust_ramp=10.0)
+                                      "rotor_average", thrust_ramp=10.0, parallel_region=region)
                 q0 = sim.steady_pose(op.rotor_speed, op.pitch, op.generator_torque, iterations=0)
-                ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q0)
+                ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q0,
+                             chunk=-(-model.n_steps // 2))  # two chunks, each with its helpers
             finally:
                 set_threads(1)
-            runs[inflow, pool, threads] = ds
-            shares[inflow, pool, threads] = sim.last_share_out
+            runs[inflow, name] = ds
+            shares[inflow, name] = sim.last_share_out
     for inflow in INFLOWS:
-        one = runs[inflow, 1, 1]
-        for key in ((inflow, 2, 2), (inflow, 1, 2)):
-            two = runs[key]
+        one = runs[inflow, "one"]
+        for name in configs:
+            two = runs[inflow, name]
             assert set(one.data_vars) == set(two.data_vars)
-            for name in one.data_vars:
-                np.testing.assert_array_equal(one[name].values, two[name].values, err_msg=f"{key} {name}")
+            for channel in one.data_vars:
+                np.testing.assert_array_equal(one[channel].values, two[channel].values, err_msg=f"{name} {channel}")
         assert float(one.PtfmPitch.std()) > 0.05  # the platform moved: the held loads mattered
-        from_hub, from_tip = shares[inflow, 2, 2]
-        assert from_hub + from_tip == 12 and from_hub >= 0 and from_tip >= 0
-        assert shares[inflow, 1, 2] == (12, 0)  # one thread in turn: the first packet took them all
-        assert shares[inflow, 1, 1] is None
+        for name in ("step", "team", "team, late helper"):
+            from_hub, from_tip = shares[inflow, name]
+            assert from_hub + from_tip == 12 and from_hub >= 0 and from_tip >= 0
+        for name in ("team", "team, late helper"):
+            assert shares[inflow, name][1] > 0  # the helper took stations in the last step
+        assert shares[inflow, "step, pool of one"] == (12, 0)  # one thread in turn: the first packet took them all
+        assert shares[inflow, "team, no helper"] == (12, 0)  # the lead alone took them all
+        assert shares[inflow, "one"] is None
+    with pytest.raises(ModelError, match="parallel_region must be one of"):
+        FloatingTurbine(iea15, model, disk, field, PaperController(iea15, cs, strategy("modified"), dt),
+                        parallel_region="sectors")
 
 
 @njit(parallel=True)

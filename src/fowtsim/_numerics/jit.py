@@ -138,6 +138,98 @@ def _fetch_add_typing(typingctx, counters, index, value):
 fetch_add = numba.extending.intrinsic(_fetch_add_typing)
 
 
+def _slot_pointer(context, builder, array_type, array_value, index_type, index_value):
+    from numba.core import cgutils
+
+    array = context.make_array(array_type)(context, builder, array_value)
+    at = context.cast(builder, index_value, index_type, numba.types.intp)
+    return cgutils.get_item_pointer(context, builder, array_type, array, [at], wraparound=False)
+
+
+def _int64_slots(counters, index) -> bool:
+    return (isinstance(counters, numba.types.Array) and counters.dtype == numba.types.int64
+            and isinstance(index, numba.types.Integer))
+
+
+def _atomic_load_typing(typingctx, counters, index):
+    if not _int64_slots(counters, index):
+        return None
+
+    def codegen(context, builder, signature, args):
+        ptr = _slot_pointer(context, builder, signature.args[0], args[0], signature.args[1], args[1])
+        return builder.load_atomic(ptr, "seq_cst", 8)
+
+    return numba.types.int64(counters, index), codegen
+
+
+# counters[index] read as one indivisible step, ordered after every earlier atomic of
+# this thread and seeing the newest value of it (a plain read may be hoisted out of a spin
+# loop); unlike fetch_add(counters, index, 0) it leaves the cache line shared, so a thread
+# that waits on a slot does not take the line from the thread that will write it
+atomic_load = numba.extending.intrinsic(_atomic_load_typing)
+
+
+def _atomic_store_typing(typingctx, counters, index, value):
+    if not (_int64_slots(counters, index) and isinstance(value, numba.types.Integer)):
+        return None
+
+    def codegen(context, builder, signature, args):
+        ptr = _slot_pointer(context, builder, signature.args[0], args[0], signature.args[1], args[1])
+        builder.store_atomic(context.cast(builder, args[2], signature.args[2], numba.types.int64), ptr, "seq_cst", 8)
+        return context.get_dummy_value()
+
+    return numba.types.none(counters, index, value), codegen
+
+
+# counters[index] = value as one indivisible step, after every earlier write of this
+# thread: a thread that then reads the value (atomic_load) sees those writes too
+atomic_store = numba.extending.intrinsic(_atomic_store_typing)
+
+
+def _compare_exchange_typing(typingctx, counters, index, expected, value):
+    if not (_int64_slots(counters, index) and isinstance(expected, numba.types.Integer)
+            and isinstance(value, numba.types.Integer)):
+        return None
+
+    def codegen(context, builder, signature, args):
+        ptr = _slot_pointer(context, builder, signature.args[0], args[0], signature.args[1], args[1])
+        old = context.cast(builder, args[2], signature.args[2], numba.types.int64)
+        new = context.cast(builder, args[3], signature.args[3], numba.types.int64)
+        pair = builder.cmpxchg(ptr, old, new, "seq_cst", "seq_cst")
+        return builder.extract_value(pair, 0)
+
+    return numba.types.int64(counters, index, expected, value), codegen
+
+
+# if counters[index] == expected, counters[index] = value, as one indivisible step;
+# returns the value found (== expected: the exchange was made). Two threads that race to
+# move a slot out of one state: exactly one of them does
+compare_exchange = numba.extending.intrinsic(_compare_exchange_typing)
+
+
+def _spin_pause_typing(typingctx):
+    import platform
+
+    from llvmlite import ir
+    from numba.core import cgutils
+
+    x86 = platform.machine().lower() in ("x86_64", "amd64", "i386", "i686")
+
+    def codegen(context, builder, signature, args):
+        if x86:
+            fn = cgutils.get_or_insert_function(builder.module, ir.FunctionType(ir.VoidType(), []),
+                                                "llvm.x86.sse2.pause")
+            builder.call(fn, [])
+        return context.get_dummy_value()
+
+    return numba.types.none(), codegen
+
+
+# one pass of a wait loop: x86's `pause` (the core neither floods its pipeline with
+# speculative reads of the slot nor starves a sibling hardware thread); nothing elsewhere
+spin_pause = numba.extending.intrinsic(_spin_pause_typing)
+
+
 def _holds_array(ty) -> bool:
     if isinstance(ty, numba.types.Array):
         return True

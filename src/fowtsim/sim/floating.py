@@ -26,6 +26,7 @@ MoorDyn lines step the same compiled step from Python.
 
 from __future__ import annotations
 
+import threading
 import time as _time
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -33,7 +34,8 @@ from typing import NamedTuple
 import numpy as np
 import xarray as xr
 
-from fowtsim._numerics import borrowed, dispatch_on_first, fetch_add, njit, prange
+from fowtsim._numerics import (atomic_load, atomic_store, borrowed, compare_exchange, dispatch_on_first, fetch_add,
+                              njit, prange, spin_pause)
 from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY, inflow_tau1
 from fowtsim.aero.rotor import (DiskArrays, ParallelDiskArrays, RotorDisk, disk_loads_solved, solve_one_station,
                                store_station_loads)
@@ -61,6 +63,7 @@ from fowtsim.sim.structure import body_accelerations, structural_channels
 from fowtsim.wind.field import SampleWork, WindField
 
 MAX_ROTOR_SPEED = 10.0  # rad/s: beyond this the rotor has run away
+PARALLEL_REGIONS = ("loop", "step")  # FloatingTurbine.parallel_region
 
 
 class Forcing(NamedTuple):
@@ -118,64 +121,83 @@ def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz
     replaced a share-out moved one station a step from the threads' timed cycles: the
     thread that finished first waited at the region's end for 5 % of the step (2026-12-22)."""
     n_r = disk.r.shape[0]
-    n_t = disk.e_t.shape[0]
-    n_blocks = disk.threads
     claims[0] = 0
     claims[1] = 0
-    for b in range(n_blocks):
+    for b in range(disk.threads):
         claims[2 + b] = 0
     n_eval = 0
     for packet in prange(disk.threads):
-        # the thread's own block of stations (the first thread's at the hub) posed and
-        # sampled in one pass first: one station's 36 points a call overlapped their
-        # gathers less (about 150 ns a station more, 2026-12-25)
-        lo = packet * n_r // n_blocks
-        hi = (packet + 1) * n_r // n_blocks
-        pose_points(lo * n_t, hi * n_t, q, v, body_points, platform_rot, sector_xyz, sector_vel)
-        station_inflow(lo, hi, t, grid, sector_xyz, sector_vel, rot, wind_in,
-                       SampleWork(offsets[lo * n_t:hi * n_t], weights[:, lo * n_t:hi * n_t]), wind)
-        fetch_add(claims, 2 + packet, 1)  # published after its writes (a sequentially consistent add)
-        if packet == 0:
-            hydro_held_loads(t, step, y_pred, rad, exc, vel_hist, head, held)
-            loads.converged[0] = point_forces(step, y_pred, drag, mooring, hv, loads)
-        from_hub = 0
-        while fetch_add(claims, 0, 1) < n_r:
-            if packet == 0:
-                i = from_hub
-                from_hub += 1
-            else:
-                i = n_r - 1 - fetch_add(claims, 1, 1)
-            owner = 0  # the block station i is in: block b starts at b n_r // n_blocks
-            while (owner + 1) * n_r // n_blocks <= i:
-                owner += 1
-            if owner != packet and fetch_add(claims, 2 + owner, 0) == 0:
-                # its block's thread has not sampled it yet (a late start, or numba running
-                # the packets one after another): pose and sample it here, never wait. The
-                # block's thread may be writing the same points meanwhile: the same values,
-                # and the interpolation's scratch is this station's own (the block's reuses
-                # a row of its weights for the time coordinate before it writes the weight)
-                pose_points(i * n_t, (i + 1) * n_t, q, v, body_points, platform_rot, sector_xyz, sector_vel)
-                station_inflow(i, i + 1, t, grid, sector_xyz, sector_vel, rot, wind_in,
-                               SampleWork(np.empty(n_t, np.int64), np.empty((5, n_t))), wind)
-            n_eval += solve_one_station(i, i, wind, omega, pitch, disk, memory, True)
-            if terms:
-                store_station_loads(i, disk, memory.sectors, memory.work)
+        n_eval += packet_stations(packet, grid, q, v, body_points, platform_rot, sector_xyz, sector_vel, rot, wind_in,
+                                  offsets, weights, wind, omega, pitch, disk, memory, t, step, y_pred, rad, exc,
+                                  vel_hist, head, held, drag, mooring, hv, loads, claims, terms)
     return n_eval
 
 
-def rotor_and_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
+@njit  # not inlined: numba inlines no call with this many arguments into a parallel loop
+def packet_stations(packet, grid, q, v, body_points, platform_rot, sector_xyz, sector_vel, rot, wind_in, offsets,
+                    weights, wind, omega, pitch, disk, memory, t, step, y_pred, rad, exc, vel_hist, head, held, drag,
+                    mooring, hv, loads, claims, terms):
+    """What thread ``packet`` of :func:`stations_beside_held_loads` does (the arguments are
+    its own; ``claims`` reset): its block of stations posed and sampled, the first thread
+    the platform's part, then stations claimed until none is left. Returns the residual
+    evaluations of the stations it solved."""
+    n_r = disk.r.shape[0]
+    n_t = disk.e_t.shape[0]
+    n_blocks = disk.threads
+    if packet != 0 and atomic_load(claims, 0) >= n_r:
+        return 0  # a late start: every station is taken, and those of its block were sampled by their claimers
+    n_eval = 0
+    # the thread's own block of stations (the first thread's at the hub) posed and
+    # sampled in one pass first: one station's 36 points a call overlapped their
+    # gathers less (about 150 ns a station more, 2026-12-25)
+    lo = packet * n_r // n_blocks
+    hi = (packet + 1) * n_r // n_blocks
+    pose_points(lo * n_t, hi * n_t, q, v, body_points, platform_rot, sector_xyz, sector_vel)
+    station_inflow(lo, hi, t, grid, sector_xyz, sector_vel, rot, wind_in,
+                   SampleWork(offsets[lo * n_t:hi * n_t], weights[:, lo * n_t:hi * n_t]), wind)
+    fetch_add(claims, 2 + packet, 1)  # published after its writes (a sequentially consistent add)
+    if packet == 0:
+        hydro_held_loads(t, step, y_pred, rad, exc, vel_hist, head, held)
+        loads.converged[0] = point_forces(step, y_pred, drag, mooring, hv, loads)
+    from_hub = 0
+    while fetch_add(claims, 0, 1) < n_r:
+        if packet == 0:
+            i = from_hub
+            from_hub += 1
+        else:
+            i = n_r - 1 - fetch_add(claims, 1, 1)
+        owner = 0  # the block station i is in: block b starts at b n_r // n_blocks
+        while (owner + 1) * n_r // n_blocks <= i:
+            owner += 1
+        if owner != packet and fetch_add(claims, 2 + owner, 0) == 0:
+            # its block's thread has not sampled it yet (a late start, or numba running
+            # the packets one after another): pose and sample it here, never wait. The
+            # block's thread may be writing the same points meanwhile: the same values,
+            # and the interpolation's scratch is this station's own (the block's reuses
+            # a row of its weights for the time coordinate before it writes the weight)
+            pose_points(i * n_t, (i + 1) * n_t, q, v, body_points, platform_rot, sector_xyz, sector_vel)
+            station_inflow(i, i + 1, t, grid, sector_xyz, sector_vel, rot, wind_in,
+                           SampleWork(np.empty(n_t, np.int64), np.empty((5, n_t))), wind)
+        n_eval += solve_one_station(i, i, wind, omega, pitch, disk, memory, True)
+        if terms:
+            store_station_loads(i, disk, memory.sectors, memory.work)
+    return n_eval
+
+
+def rotor_and_held_loads(stations, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
                          held, loads):
     """Steps 2-3 of a turbine step at the prediction ``y_pred``: the rotor (warm; its loads
     on the platform into ``rotor_force``, as :func:`floating_rotor`) and the hydrodynamic
     held loads (into ``held``); returns (HHwind, RAwind, hub fore-aft velocity, whether
     the prediction's :func:`fowtsim.sim.platform.point_forces` are in ``loads``).
-    ``disk`` is ``rotor.disk``: a threaded disk (:class:`ParallelDiskArrays`) computes the
-    held loads and the prediction's point forces beside its stations, the same numbers as
-    one after the other. Compiled code only."""
+    ``stations`` is ``rotor.disk`` or a :class:`StationTeam`: a threaded disk
+    (:class:`ParallelDiskArrays`) or a team computes the held loads and the prediction's
+    point forces beside its stations, the same numbers as one after the other. Compiled
+    code only."""
     raise NotImplementedError("compiled code only")
 
 
-def _rotor_then_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
+def _rotor_then_held_loads(stations, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
                            held, loads):
     hh, ra, xdot = floating_rotor(t, y_pred, pitch, torque, scale, True, rotor, gear, rotor_force)
     hydro_held_loads(t, step, y_pred, platform.radiation, platform.excitation, state.vel_hist, state.counters[1],
@@ -183,7 +205,7 @@ def _rotor_then_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor, g
     return hh, ra, xdot, False
 
 
-def _rotor_beside_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
+def _rotor_beside_held_loads(stations, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
                              held, loads):
     kin, work = rotor.kinematics, rotor.work
     omega = y_pred[OMEGA]
@@ -191,34 +213,144 @@ def _rotor_beside_held_loads(disk, t, step, y_pred, pitch, torque, scale, rotor,
     # the sector points are posed beside their stations' solves, the frame here
     rotor_frame(q, v, rotor.geometry, kin)
     sample = work.sector_sample
-    # the quasi-steady rotor's loads are its BEMT's own: their terms are made beside each
-    # station's solve (with dynamic inflow or the unsteady airfoil they come after it)
-    terms = rotor.inflow.mode == MODE_QUASI_STEADY and rotor.airfoil.mode == MODE_STEADY
+    terms = _terms_beside_solves(rotor)
     solved = stations_beside_held_loads(rotor.wind, q, v, rotor.geometry.body_points, kin.platform_rot,
                                         kin.sector_xyz, kin.sector_vel, kin.rot, work.wind_in, sample.offsets,
-                                        sample.weights, work.wind_shaft, omega, pitch, disk, rotor.memory, t, step,
+                                        sample.weights, work.wind_shaft, omega, pitch, stations, rotor.memory, t, step,
                                         y_pred, platform.radiation, platform.excitation, state.vel_hist,
                                         state.counters[1], held, platform.drag, platform.mooring, state.hv, loads,
                                         work.claims, terms)
+    return _rotor_after_stations(t, y_pred, pitch, torque, scale, rotor, gear, rotor_force, solved, terms)
+
+
+@njit(inline="always")
+def _terms_beside_solves(rotor):
+    # the quasi-steady rotor's loads are its BEMT's own: their terms are made beside each
+    # station's solve (with dynamic inflow or the unsteady airfoil they come after it)
+    return rotor.inflow.mode == MODE_QUASI_STEADY and rotor.airfoil.mode == MODE_STEADY
+
+
+@njit(inline="always")
+def _rotor_after_stations(t, y_pred, pitch, torque, scale, rotor, gear, rotor_force, solved, terms):
+    kin, work = rotor.kinematics, rotor.work
+    omega = y_pred[OMEGA]
     hh, ra = hub_wind_and_disk_average(t, rotor)
-    disk_loads_solved(t, work.wind_shaft, omega, pitch, disk, rotor.memory, rotor.inflow, rotor.airfoil, True,
+    disk_loads_solved(t, work.wind_shaft, omega, pitch, rotor.disk, rotor.memory, rotor.inflow, rotor.airfoil, True,
                       work.hub, solved, terms)
     rotor_after_loads(t, omega, True, rotor)
     rotor_platform_loads(work.hub, gear * torque, kin.rot, kin.hub_xyz, y_pred[:6], scale, rotor_force)
     return hh, ra, kin.hub_vel[0], True
 
 
+class StationTeam(NamedTuple):
+    """The threads of :func:`floating_loop_team`: for a whole chunk of steps, the lead
+    runs the steps and the others (the helpers, :func:`team_helper`) wait, each on its own
+    slot, for the stations of each step. Slots of ``sync`` (int64), for helper h
+    (1..threads-1), at
+    ``TEAM_SLOTS h``: its step's state (``4 k + 1``: step k's stations open, ``+ 2``: it
+    joined them, ``+ 3``: the lead closed them without it; -1: stop), the last step it
+    finished, its residual evaluations. ``values``: the step's time [s] and blade pitch
+    [rad]."""
+
+    sync: np.ndarray
+    values: np.ndarray
+    threads: int
+
+
+TEAM_SLOTS = 8  # a helper's slots a cache line apart: its waiting reads share no line with another's
+TEAM_OPEN, TEAM_JOINED, TEAM_CLOSED, TEAM_STOP = 1, 2, 3, -1
+
+
+def station_team(threads: int) -> StationTeam:
+    """The shared slots of a :class:`StationTeam` of ``threads`` threads."""
+    return StationTeam(np.zeros(TEAM_SLOTS * threads, np.int64), np.zeros(2), int(threads))
+
+
+def reset_team(team: StationTeam) -> None:
+    """Every helper's slots as at the start of a chunk: no step open, none finished."""
+    team.sync[:] = 0
+    team.sync[TEAM_SLOTS + 1::TEAM_SLOTS] = -1
+
+
+def _rotor_with_team(stations, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state, held,
+                     loads):
+    team = stations
+    kin, work = rotor.kinematics, rotor.work
+    omega = y_pred[OMEGA]
+    q, v = y_pred[:6], y_pred[6:12]
+    rotor_frame(q, v, rotor.geometry, kin)
+    sample = work.sector_sample
+    terms = _terms_beside_solves(rotor)
+    claims, sync = work.claims, team.sync
+    # no helper is in the stations now (each one that joined the last step has finished
+    # it): the claims and the step's values are set before the stations open
+    claims[0] = 0
+    claims[1] = 0
+    for b in range(team.threads):
+        claims[2 + b] = 0
+    team.values[0] = t
+    team.values[1] = pitch
+    for h in range(1, team.threads):
+        atomic_store(sync, TEAM_SLOTS * h, 4 * step + TEAM_OPEN)
+    solved = packet_stations(0, rotor.wind, q, v, rotor.geometry.body_points, kin.platform_rot, kin.sector_xyz,
+                             kin.sector_vel, kin.rot, work.wind_in, sample.offsets, sample.weights, work.wind_shaft,
+                             omega, pitch, rotor.disk, rotor.memory, t, step, y_pred, platform.radiation,
+                             platform.excitation, state.vel_hist, state.counters[1], held, platform.drag,
+                             platform.mooring, state.hv, loads, claims, terms)
+    # every station is claimed; a helper that joined may still solve its last ones, one
+    # that did not is shut out of this step (it will have touched nothing)
+    for h in range(1, team.threads):
+        slot = TEAM_SLOTS * h
+        if compare_exchange(sync, slot, 4 * step + TEAM_OPEN, 4 * step + TEAM_CLOSED) == 4 * step + TEAM_JOINED:
+            while atomic_load(sync, slot + 1) != step:
+                spin_pause()
+            solved += sync[slot + 2]
+    return _rotor_after_stations(t, y_pred, pitch, torque, scale, rotor, gear, rotor_force, solved, terms)
+
+
+@njit(nogil=True)
+def team_helper(h, team, platform, state, rotor, work):
+    """Helper h of a :class:`StationTeam` (on a thread of its own, the GIL released): joins
+    each step's stations its lead (:func:`floating_loop_team`) opens, until the lead stops
+    it."""
+    kin, rwork = rotor.kinematics, rotor.work
+    sample = rwork.sector_sample
+    sync = team.sync
+    slot = TEAM_SLOTS * h
+    y_pred = work.y_pred
+    terms = _terms_beside_solves(rotor)
+    while True:
+        s = atomic_load(sync, slot)
+        if s < 0:
+            return
+        if s % 4 != TEAM_OPEN or compare_exchange(sync, slot, s, s + (TEAM_JOINED - TEAM_OPEN)) != s:
+            spin_pause()
+            continue
+        step = s // 4
+        t, pitch = team.values[0], team.values[1]
+        n_eval = packet_stations(h, rotor.wind, y_pred[:6], y_pred[6:12], rotor.geometry.body_points, kin.platform_rot,
+                                 kin.sector_xyz, kin.sector_vel, kin.rot, rwork.wind_in, sample.offsets,
+                                 sample.weights, rwork.wind_shaft, y_pred[OMEGA], pitch, rotor.disk, rotor.memory, t,
+                                 step, y_pred, platform.radiation, platform.excitation, state.vel_hist,
+                                 state.counters[1], work.held, platform.drag, platform.mooring, state.hv, work.loads,
+                                 rwork.claims, terms)
+        sync[slot + 2] = n_eval
+        atomic_store(sync, slot + 1, step)
+
+
 dispatch_on_first(rotor_and_held_loads, {DiskArrays: _rotor_then_held_loads,
-                                         ParallelDiskArrays: _rotor_beside_held_loads}, inline="always")
+                                         ParallelDiskArrays: _rotor_beside_held_loads,
+                                         StationTeam: _rotor_with_team}, inline="always")
 
 
 @njit
-def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, work, rec):
+def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, work, rec, stations):
     """Advance the floating turbine from step n to n + 1 with the commands (pitch, torque)
     held; records row n + 1 into ``rec`` (:class:`Records`) and updates ``state``
-    (:class:`fowtsim.sim.platform.PlatformState`). Returns (status, HHwind, RAwind, hub
-    fore-aft velocity), status 0 ok, 1 platform runaway, 2 mooring failure, 3 rotor
-    runaway."""
+    (:class:`fowtsim.sim.platform.PlatformState`). ``stations``: who solves the rotor's
+    stations, ``rotor.disk`` (on its threads) or the :class:`StationTeam` of the loop
+    calling. Returns (status, HHwind, RAwind, hub fore-aft velocity), status 0 ok, 1
+    platform runaway, 2 mooring failure, 3 rotor runaway."""
     y, f_hist, counters = state.y, state.f_hist, state.counters
     inertia, gear, efficiency = drive
     tension = work.loads.tension
@@ -226,7 +358,7 @@ def floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, 
     hub = rotor.work.hub
     t_next = (n + 1) * dt
     abm_predict(y, f_hist, counters[0], dt, AB, work.y_pred)
-    hh, ra, xdot, points = rotor_and_held_loads(rotor.disk, t_next, n + 1, work.y_pred, pitch, torque,
+    hh, ra, xdot, points = rotor_and_held_loads(stations, t_next, n + 1, work.y_pred, pitch, torque,
                                                 forcing.thrust_ramp[n + 1], rotor, gear, rotor_force, platform,
                                                 state, work.held, work.loads)
     external = forcing.external[n + 1]
@@ -261,6 +393,30 @@ def floating_loop(first, last, dt, state, forcing, platform, rotor, drive, work,
     :class:`ControllerArrays` or ROSCO's :class:`RoscoArrays`: see :mod:`fowtsim.sim.control`).
     Returns (steps done, status); status 4: the controller failed, 5: it commanded a
     non-finite pitch or torque."""
+    return _steps(first, last, dt, state, forcing, platform, rotor, drive, work, rec, controller, hub_signal_weight,
+                  rotor.disk)
+
+
+@njit(nogil=True)
+def floating_loop_team(first, last, dt, state, forcing, platform, rotor, drive, work, rec, controller,
+                       hub_signal_weight, team):
+    """:func:`floating_loop` for a threaded disk whose stations a :class:`StationTeam`
+    solves: this thread (the lead) runs the steps; each helper, on a thread of its own
+    running :func:`team_helper` for the call, joins every step's stations (the threaded
+    step of :func:`stations_beside_held_loads`) and waits between them; stops the helpers
+    at the end. The lead never waits for a helper that has not joined a step, so a helper
+    that starts late, or never, changes nothing but the time. The same numbers as
+    :func:`floating_loop`."""
+    done, status = _steps(first, last, dt, state, forcing, platform, rotor, drive, work, rec, controller,
+                          hub_signal_weight, team)
+    for h in range(1, team.threads):
+        atomic_store(team.sync, TEAM_SLOTS * h, TEAM_STOP)
+    return done, status
+
+
+@njit
+def _steps(first, last, dt, state, forcing, platform, rotor, drive, work, rec, controller, hub_signal_weight,
+           stations):
     # the caller holds the arrays for the call: the step's bindings of them (some 3600 a
     # step) then cost no atomic reference counts
     state, forcing, platform, rotor = borrowed(state), borrowed(forcing), borrowed(platform), borrowed(rotor)
@@ -270,7 +426,8 @@ def floating_loop(first, last, dt, state, forcing, platform, rotor, drive, work,
     apex_height = rotor.geometry.apex_body[2]
     for n in range(first, last):
         pitch, torque = current_commands(controller)
-        status, hh, ra, xdot = floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, work, rec)
+        status, hh, ra, xdot = floating_step(n, dt, state, pitch, torque, forcing, platform, rotor, drive, work, rec,
+                                             stations)
         if status != 0:
             return n + 1 - first, status
         signal = hub_signal_weight * hh + (1.0 - hub_signal_weight) * ra
@@ -375,6 +532,10 @@ class FloatingTurbine:
         (1 - cos)/2, from the equilibrium without them (the paper's Fig. 13 uses 100 s);
         0 starts from the equilibrium under the steady rotor loads.
     moordyn_dt : MoorDyn's internal step when the platform model uses MoorDyn lines.
+    parallel_region : with a threaded disk and a compiled controller, ``"loop"`` (one
+        parallel region for each chunk of steps, :func:`floating_loop_team`) or ``"step"``
+        (one a step, :func:`stations_beside_held_loads`, as before 2026-12-25): the same
+        numbers.
     """
 
     turbine: Turbine
@@ -385,9 +546,12 @@ class FloatingTurbine:
     wind_signal: str = "rotor_average"
     thrust_ramp: float = 0.0
     moordyn_dt: float = 0.001
+    parallel_region: str = "loop"
 
     def __post_init__(self) -> None:
         check_wind_signal(self.wind_signal)
+        if self.parallel_region not in PARALLEL_REGIONS:
+            raise ModelError(f"parallel_region must be one of {PARALLEL_REGIONS}, got {self.parallel_region!r}")
         self.controller = as_controller(self.controller)
         if self.thrust_ramp < 0:
             raise ModelError(f"thrust ramp must be >= 0 s, got {self.thrust_ramp}")
@@ -503,17 +667,37 @@ class FloatingTurbine:
         model = self.platform
         weight = 1.0 if self.wind_signal == "hub" else 0.0
         controller = self.controller.packed()
+        team = station_team(self.disk.threads) if self.disk.threads > 1 and self.parallel_region == "loop" else None
         k = 0
         while k < model.n_steps:
             last = min(k + chunk, model.n_steps)
-            done, status = floating_loop(k, last, model.dt, run.state, run.forcing, run.platform, run.rotor,
-                                         run.drive, run.work, run.records, controller, weight)
+            if team is None:
+                done, status = floating_loop(k, last, model.dt, run.state, run.forcing, run.platform, run.rotor,
+                                             run.drive, run.work, run.records, controller, weight)
+            else:
+                done, status = self._team_chunk(run, k, last, controller, weight, team)
             k += done
             if status:
                 self._fail(status, k, run.state.y)
             if progress is not None:
                 progress(k, model.n_steps)
         return k
+
+    def _team_chunk(self, run: _Run, first: int, last: int, controller, weight: float, team: StationTeam):
+        """Steps first -> last on this thread (the lead) and ``team.threads - 1`` helpers on
+        threads of their own, started for the chunk and stopped at its end."""
+        reset_team(team)
+        helpers = [threading.Thread(target=team_helper, args=(h, team, run.platform, run.state, run.rotor, run.work),
+                                    name=f"fowtsim-stations-{h}", daemon=True) for h in range(1, team.threads)]
+        try:
+            for thread in helpers:
+                thread.start()
+            return floating_loop_team(first, last, self.platform.dt, run.state, run.forcing, run.platform,
+                                      run.rotor, run.drive, run.work, run.records, controller, weight, team)
+        finally:
+            team.sync[::TEAM_SLOTS] = TEAM_STOP  # also when the lead did not run (the helpers stop on it)
+            for thread in helpers:
+                thread.join()
 
     def _python_loop(self, run: _Run, pitch, torque, progress) -> int:
         """Each step from Python (a controller without arrays, MoorDyn lines): the same

@@ -68,7 +68,7 @@ class FloatingStepper:
         if self.moordyn is not None:
             self.moordyn.before_step(n, dt, st, run.forcing.external)
         status, hh, ra, xdot = floating_step(n, dt, st, self.pitch, self.torque, run.forcing, run.platform,
-                                             run.rotor, run.drive, run.work, rec)
+                                             run.rotor, run.drive, run.work, rec, run.rotor.disk)
         if self.moordyn is not None:
             rec.tension[n + 1] = self.moordyn.fairlead_tensions()
         self.steps_done = n + 1
