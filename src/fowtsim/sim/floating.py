@@ -120,17 +120,23 @@ def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz
     nearly the same stations (and their memory in its cache) from step to step. Claiming
     replaced a share-out moved one station a step from the threads' timed cycles: the
     thread that finished first waited at the region's end for 5 % of the step (2026-12-22)."""
-    n_r = disk.r.shape[0]
-    claims[0] = 0
-    claims[1] = 0
-    for b in range(disk.threads):
-        claims[2 + b] = 0
+    reset_claims(claims, disk.threads)
     n_eval = 0
     for packet in prange(disk.threads):
         n_eval += packet_stations(packet, grid, q, v, body_points, platform_rot, sector_xyz, sector_vel, rot, wind_in,
                                   offsets, weights, wind, omega, pitch, disk, memory, t, step, y_pred, rad, exc,
                                   vel_hist, head, held, drag, mooring, hv, loads, claims, terms)
     return n_eval
+
+
+@njit(inline="always")
+def reset_claims(claims, threads):
+    """No station claimed, no block of stations sampled (``claims`` of
+    :func:`packet_stations` for ``threads`` threads)."""
+    claims[0] = 0
+    claims[1] = 0
+    for b in range(threads):
+        claims[2 + b] = 0
 
 
 @njit  # not inlined: numba inlines no call with this many arguments into a parallel loop
@@ -284,10 +290,7 @@ def _rotor_with_team(stations, t, step, y_pred, pitch, torque, scale, rotor, gea
     claims, sync = work.claims, team.sync
     # no helper is in the stations now (each one that joined the last step has finished
     # it): the claims and the step's values are set before the stations open
-    claims[0] = 0
-    claims[1] = 0
-    for b in range(team.threads):
-        claims[2 + b] = 0
+    reset_claims(claims, team.threads)
     team.values[0] = t
     team.values[1] = pitch
     for h in range(1, team.threads):
