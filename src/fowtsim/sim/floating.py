@@ -214,12 +214,8 @@ def _rotor_then_held_loads(stations, t, step, y_pred, pitch, torque, scale, roto
 def _rotor_beside_held_loads(stations, t, step, y_pred, pitch, torque, scale, rotor, gear, rotor_force, platform, state,
                              held, loads):
     kin, work = rotor.kinematics, rotor.work
-    omega = y_pred[OMEGA]
-    q, v = y_pred[:6], y_pred[6:12]
-    # the sector points are posed beside their stations' solves, the frame here
-    rotor_frame(q, v, rotor.geometry, kin)
     sample = work.sector_sample
-    terms = _terms_beside_solves(rotor)
+    omega, q, v, terms = _rotor_before_stations(y_pred, rotor)
     solved = stations_beside_held_loads(rotor.wind, q, v, rotor.geometry.body_points, kin.platform_rot,
                                         kin.sector_xyz, kin.sector_vel, kin.rot, work.wind_in, sample.offsets,
                                         sample.weights, work.wind_shaft, omega, pitch, stations, rotor.memory, t, step,
@@ -227,6 +223,14 @@ def _rotor_beside_held_loads(stations, t, step, y_pred, pitch, torque, scale, ro
                                         state.counters[1], held, platform.drag, platform.mooring, state.hv, loads,
                                         work.claims, terms)
     return _rotor_after_stations(t, y_pred, pitch, torque, scale, rotor, gear, rotor_force, solved, terms)
+
+
+@njit(inline="always")
+def _rotor_before_stations(y_pred, rotor):
+    """The rotor's frame at the prediction (its sector points are posed beside their
+    stations' solves); returns (Omega, q, v, whether the stations make their loads)."""
+    rotor_frame(y_pred[:6], y_pred[6:12], rotor.geometry, rotor.kinematics)
+    return y_pred[OMEGA], y_pred[:6], y_pred[6:12], _terms_beside_solves(rotor)
 
 
 @njit(inline="always")
@@ -282,11 +286,8 @@ def _rotor_with_team(stations, t, step, y_pred, pitch, torque, scale, rotor, gea
                      loads):
     team = stations
     kin, work = rotor.kinematics, rotor.work
-    omega = y_pred[OMEGA]
-    q, v = y_pred[:6], y_pred[6:12]
-    rotor_frame(q, v, rotor.geometry, kin)
     sample = work.sector_sample
-    terms = _terms_beside_solves(rotor)
+    omega, q, v, terms = _rotor_before_stations(y_pred, rotor)
     claims, sync = work.claims, team.sync
     # no helper is in the stations now (each one that joined the last step has finished
     # it): the claims and the step's values are set before the stations open
