@@ -230,6 +230,53 @@ def _spin_pause_typing(typingctx):
 spin_pause = numba.extending.intrinsic(_spin_pause_typing)
 
 
+def _thread_yield_typing(typingctx):
+    import sys
+
+    from llvmlite import ir
+    from numba.core import cgutils
+
+    posix = sys.platform != "win32"
+
+    def codegen(context, builder, signature, args):
+        if posix:  # a symbol of the C library, resolved when the kernel is loaded: cacheable
+            fn = cgutils.get_or_insert_function(builder.module, ir.FunctionType(ir.IntType(32), []), "sched_yield")
+            builder.call(fn, [])
+        return context.get_dummy_value()
+
+    return numba.types.none(), codegen
+
+
+# give this thread's processor to another runnable thread, if there is one (POSIX
+# sched_yield; 4-5 us a call on this project's VM; nothing on Windows)
+thread_yield = numba.extending.intrinsic(_thread_yield_typing)
+
+YIELD_AFTER_CYCLES = 1 << 17  # about 50 us at 2.6 GHz
+YIELD_AFTER_PASSES = 1 << 12  # where there is no cycle counter: about 120 us of x86 pauses
+
+
+@njit(inline="always")
+def wait_pass(passes: int, since: int) -> int:
+    """One pass of a loop that waits for another thread: a pause, and once the wait has
+    lasted ``YIELD_AFTER_CYCLES`` a yield of the processor each pass, so that a thread
+    waiting for one that shares its processor (more threads than cores) does not hold it
+    for its whole time slice. ``passes``: the passes of this wait before this one;
+    ``since``: what the last pass returned (0 at the first). Returns the new ``since``."""
+    spin_pause()
+    if passes % 256 != 255:
+        return since  # the clock read now and then: a wait of a few us stays a pause loop
+    now = cycle_counter()
+    if now == 0:
+        if passes >= YIELD_AFTER_PASSES:
+            thread_yield()
+        return since
+    if since == 0:
+        return now
+    if now - since > YIELD_AFTER_CYCLES:
+        thread_yield()
+    return since
+
+
 def _holds_array(ty) -> bool:
     if isinstance(ty, numba.types.Array):
         return True

@@ -35,7 +35,7 @@ import numpy as np
 import xarray as xr
 
 from fowtsim._numerics import (atomic_load, atomic_store, borrowed, compare_exchange, dispatch_on_first, fetch_add,
-                              njit, prange, spin_pause)
+                              njit, prange, wait_pass)
 from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY, inflow_tau1
 from fowtsim.aero.rotor import (DiskArrays, ParallelDiskArrays, RotorDisk, disk_loads_solved, solve_one_station,
                                store_station_loads)
@@ -306,8 +306,10 @@ def _rotor_with_team(stations, t, step, y_pred, pitch, torque, scale, rotor, gea
     for h in range(1, team.threads):
         slot = TEAM_SLOTS * h
         if compare_exchange(sync, slot, 4 * step + TEAM_OPEN, 4 * step + TEAM_CLOSED) == 4 * step + TEAM_JOINED:
+            passes, since = 0, 0
             while atomic_load(sync, slot + 1) != step:
-                spin_pause()
+                since = wait_pass(passes, since)
+                passes += 1
             solved += sync[slot + 2]
     return _rotor_after_stations(t, y_pred, pitch, torque, scale, rotor, gear, rotor_force, solved, terms)
 
@@ -323,13 +325,18 @@ def team_helper(h, team, platform, state, rotor, work):
     slot = TEAM_SLOTS * h
     y_pred = work.y_pred
     terms = _terms_beside_solves(rotor)
+    passes, since = 0, 0
     while True:
         s = atomic_load(sync, slot)
         if s < 0:
             return
         if s % 4 != TEAM_OPEN or compare_exchange(sync, slot, s, s + (TEAM_JOINED - TEAM_OPEN)) != s:
-            spin_pause()
+            # between two steps' stations (some 10 us) a pause loop; a longer wait (the lead
+            # in Python between chunks, or descheduled) yields the processor
+            since = wait_pass(passes, since)
+            passes += 1
             continue
+        passes, since = 0, 0
         step = s // 4
         t, pitch = team.values[0], team.values[1]
         n_eval = packet_stations(h, rotor.wind, y_pred[:6], y_pred[6:12], rotor.geometry.body_points, kin.platform_rot,
