@@ -3,6 +3,8 @@ Kind: behaviour."""
 
 from __future__ import annotations
 
+import pytest
+
 from fowtsim._numerics import njit
 from fowtsim._numerics.profiling import write_perf_map
 
@@ -22,6 +24,25 @@ def test_a_kernel_compiled_here_is_named(tmp_path):
     assert start == compiled.library.get_pointer_to_function(compiled.fndesc.llvm_func_name)
     assert 0 < size <= 0x100000
     assert all(int(a, 16) < int(b, 16) for (a, _, _), (b, _, _) in zip(rows, rows[1:]))  # in address order
+
+
+def test_a_proxy_whose_kernel_is_gone_is_passed_over(tmp_path):
+    """A weak proxy to a dispatcher that has been collected raises on any use, ``isinstance``
+    included (CI, 2026-12-25: a test before this one had dropped its kernels)."""
+    import gc
+    import weakref
+
+    @njit(cache=False)
+    def _short_lived(x):
+        return x + 1.0
+
+    assert _short_lived(1.0) == 2.0
+    proxy = weakref.proxy(_short_lived)
+    del _short_lived
+    gc.collect()
+    with pytest.raises(ReferenceError):
+        isinstance(proxy, int)
+    assert write_perf_map(tmp_path / "perf.map").exists()
 
 
 def test_the_cycle_counter_counts_a_compiled_loop():

@@ -12,9 +12,13 @@ from __future__ import annotations
 
 import gc
 import os
+import weakref
 from pathlib import Path
 
 from numba.core.dispatcher import Dispatcher
+
+
+_PROXIES = (weakref.ProxyType, weakref.CallableProxyType)
 
 
 def _library_functions(library, seen: set, found: dict) -> None:
@@ -40,6 +44,8 @@ def write_perf_map(path: str | Path | None = None) -> Path:
     found: dict[int, str] = {}
     seen: set = set()
     for obj in gc.get_objects():
+        if type(obj) in _PROXIES:
+            continue  # numba keeps proxies to its dispatchers; one whose dispatcher is gone raises on any use
         if isinstance(obj, Dispatcher):
             for compiled in obj.overloads.values():
                 _library_functions(compiled.library, seen, found)
