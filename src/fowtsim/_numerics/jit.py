@@ -114,6 +114,22 @@ def _cycle_counter_typing(typingctx):
 cycle_counter = numba.extending.intrinsic(_cycle_counter_typing)
 
 
+def _unliteral_typing(typingctx, value):
+    general = numba.types.unliteral(value)
+
+    def codegen(context, builder, signature, args):
+        return context.cast(builder, args[0], signature.args[0], signature.return_type)
+
+    return general(value), codegen
+
+
+# ``value`` typed as a variable of its type, not as a compile-time constant: numba compiles a
+# kernel called with a constant (``True``, ``0``) for that constant (2026-12-25: the BEMT's
+# station solve four times over, once each for warm ``True``, ``False``, any bool and a
+# prange's unsigned index); a call with ``unliteral(True)`` takes the one general version
+unliteral = numba.extending.intrinsic(_unliteral_typing)
+
+
 def _fetch_add_typing(typingctx, counters, index, value):
     from numba.core import cgutils
 

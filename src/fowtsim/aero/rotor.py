@@ -34,7 +34,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fowtsim._numerics import dispatch_on_first, njit, prange
+from fowtsim._numerics import dispatch_on_first, njit, prange, unliteral
 from fowtsim._numerics.wrench import wrench_plus
 from fowtsim.aero import bemt
 from fowtsim.aero.dynamic_inflow import (MODE_QUASI_STEADY, DynamicInflow, InflowState, begin_step, end_step,
@@ -404,9 +404,12 @@ def solve_one_station(i, slab, wind, omega, pitch, disk, memory, warm):
     vx = work[slab, bemt.N_WORK]
     vy = work[slab, bemt.N_WORK + 1]
     _station_inflow(i, wind, omega, disk, vx, vy)
-    polars = StationPolars(disk.cl, disk.cd, i, disk.alpha0, disk.inv_dalpha)
+    # one compiled solve for every caller: a signed index (a prange's is unsigned) and warm
+    # typed as a flag, not as the constant some callers pass
+    polars = StationPolars(disk.cl, disk.cd, np.int64(i), disk.alpha0, disk.inv_dalpha)
     return bemt.solve_station(vx, vy, disk.twist[i] + pitch, disk.sigma_p[i], disk.c_tip[i], disk.c_hub[i],
-                              polars, phi_state[i], slope_state[i], warm, sectors[i], work[slab, : bemt.N_WORK])
+                              polars, phi_state[i], slope_state[i], unliteral(warm), sectors[i],
+                              work[slab, : bemt.N_WORK])
 
 
 @njit(parallel=True)

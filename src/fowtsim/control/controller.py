@@ -49,7 +49,7 @@ class ControllerArrays(NamedTuple):
     state: np.ndarray  # (N_STATE,) filters, integrators and actuator states S_*, updated
 
 
-@njit
+@njit(inline="always")  # rows are constants (R_*): a call compiled a version for each row
 def _lookup(x, grid, table, row):
     n = grid.size
     if x <= grid[0]:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 
-from fowtsim._numerics import dispatch_on_first
+from fowtsim._numerics import dispatch_on_first, unliteral
 from fowtsim.control import controller as ck
 from fowtsim.control import rosco_bridge as rb
 from fowtsim.control.interface import Command, Controller, Measurements
@@ -44,7 +44,7 @@ def _rosco_command(controller, time, rotor_speed, wind_signal, hub_velocity, for
     v = controller.values
     v[rb.V_FORE_AFT_ACC] = fore_aft_acc
     v[rb.V_ROT_ACC] = rotational_acc
-    fail = rb.rosco_step(1, time, rotor_speed, wind_signal, controller)
+    fail = rb.rosco_step(unliteral(1), time, rotor_speed, wind_signal, controller)  # the Python path's version
     out[0] = v[rb.V_PITCH]
     out[1] = v[rb.V_TORQUE]
     out[2] = math.nan

@@ -35,7 +35,7 @@ import numpy as np
 import xarray as xr
 
 from fowtsim._numerics import (atomic_load, atomic_store, borrowed, compare_exchange, dispatch_on_first, fetch_add,
-                              njit, prange, wait_pass)
+                              njit, prange, unliteral, wait_pass)
 from fowtsim.aero.dynamic_inflow import MODE_QUASI_STEADY, inflow_tau1
 from fowtsim.aero.rotor import (DiskArrays, ParallelDiskArrays, RotorDisk, disk_loads_solved, solve_one_station,
                                store_station_loads)
@@ -90,7 +90,7 @@ def floating_rotor(t, y, pitch, torque, scale, warm, rotor, gear, rotor_force):
     :class:`fowtsim.sim.rotor.RotorArrays`."""
     kin = rotor.kinematics
     rotor_pose(y[:6], y[6:12], rotor.geometry, kin)
-    hh, ra = rotor_aero_step(t, y[OMEGA], pitch, warm, rotor)
+    hh, ra = rotor_aero_step(t, y[OMEGA], pitch, unliteral(warm), rotor)  # one version for a warm and a cold step
     rotor_platform_loads(rotor.work.hub, gear * torque, kin.rot, kin.hub_xyz, y[:6], scale, rotor_force)
     return hh, ra, kin.hub_vel[0]
 
@@ -123,7 +123,9 @@ def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz
     reset_claims(claims, disk.threads)
     n_eval = 0
     for packet in prange(disk.threads):
-        n_eval += packet_stations(packet, grid, q, v, body_points, platform_rot, sector_xyz, sector_vel, rot, wind_in,
+        # a signed index (prange's is unsigned), and the team's lead a variable 0: one
+        # compiled packet for the three callers
+        n_eval += packet_stations(np.int64(packet), grid, q, v, body_points, platform_rot, sector_xyz, sector_vel, rot, wind_in,
                                   offsets, weights, wind, omega, pitch, disk, memory, t, step, y_pred, rad, exc,
                                   vel_hist, head, held, drag, mooring, hv, loads, claims, terms)
     return n_eval
@@ -296,7 +298,7 @@ def _rotor_with_team(stations, t, step, y_pred, pitch, torque, scale, rotor, gea
     team.values[1] = pitch
     for h in range(1, team.threads):
         atomic_store(sync, TEAM_SLOTS * h, 4 * step + TEAM_OPEN)
-    solved = packet_stations(0, rotor.wind, q, v, rotor.geometry.body_points, kin.platform_rot, kin.sector_xyz,
+    solved = packet_stations(unliteral(0), rotor.wind, q, v, rotor.geometry.body_points, kin.platform_rot, kin.sector_xyz,
                              kin.sector_vel, kin.rot, work.wind_in, sample.offsets, sample.weights, work.wind_shaft,
                              omega, pitch, rotor.disk, rotor.memory, t, step, y_pred, platform.radiation,
                              platform.excitation, state.vel_hist, state.counters[1], held, platform.drag,
@@ -469,7 +471,7 @@ def floating_initial(state, pitch, torque, forcing, platform, rotor, drive, rec,
     hub = rotor.work.hub
     _derivative(y, force, platform.inv_mass, f0)
     f0[OMEGA] = (hub[3] - gear * torque) / inertia
-    _record(0, y, pitch, torque, efficiency, gear, rotor, hh, ra, xdot, rec)
+    _record(unliteral(0), y, pitch, torque, efficiency, gear, rotor, hh, ra, xdot, rec)
     for i in range(tension.size):
         rec.tension[0, i] = tension[i]
     for i in range(6):

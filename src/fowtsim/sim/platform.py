@@ -18,7 +18,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fowtsim._numerics import borrowed, njit, rotation_xyz
+from fowtsim._numerics import borrowed, njit, rotation_xyz, unliteral
 from fowtsim._numerics.wrench import add_forces
 from fowtsim.errors import ModelError, SimulationError
 from fowtsim.model.choices import DOF_NAMES
@@ -464,7 +464,7 @@ def platform_initial_loads(y, platform, external, hv, force):
                      exc.scale[0], held)
     for i in range(6):
         held[i] += external[i]
-    return platform_loads(0, y, platform, held, hv, work, force), work.tension
+    return platform_loads(unliteral(0), y, platform, held, hv, work, force), work.tension  # the loops' own version
 
 
 class PlatformIntegrator:
