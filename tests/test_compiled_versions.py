@@ -58,23 +58,11 @@ def test_the_floating_turbine_compiles_each_kernel_once(iea15):
     """The floating turbine's loop on one thread, its first step cold (the constants False
     and 0) and the rest warm (True), and on a team of two (a lead passing station block 0,
     numba's per-step region passing prange's index): one version of each kernel."""
-    from fowtsim.cases.control_study import control_schedule
     from fowtsim.control.strategies import PaperController, strategy
-    from fowtsim.io.platforms import load_platform
     from fowtsim.sim.floating import FloatingTurbine
-    from fowtsim.sim.platform import PlatformModel
-    from fowtsim.waves.realisation import WaveRealisation
-    from fowtsim.wind.turbulence import TurbulenceSpec, generate_turbulence
+    from tests.sim.small_cases import DT, small_turbulent_case
 
-    duration, dt = 4.0, 13.1 / 200
-    platform = load_platform("VolturnUS-S")
-    cs, schedule, disk = control_schedule(iea15, n_radial=12, n_azimuth=8)
-    field = generate_turbulence(TurbulenceSpec(mean_speed=12.0, duration=duration + dt, dt=dt, turbulence_class="B",
-                                               seed=3, n_y=9, n_z=9))
-    waves = WaveRealisation.irregular_jonswap(8.5, 13.1, gamma=2.75, duration=duration + dt, dt=dt, seed=3,
-                                              depth=platform.water_depth)
-    model = PlatformModel.build(platform, waves, dt=dt, duration=duration)
-    op = schedule.operating_point(12.0)
+    model, field, cs, schedule, disk, op = small_turbulent_case(iea15, 4.0, wave_ramp=0.0)
     configs = [(1, 1, "loop")]
     if int(numba.config.NUMBA_NUM_THREADS) >= 2:
         configs += [(2, 2, "loop"), (2, 2, "step")]
@@ -82,7 +70,7 @@ def test_the_floating_turbine_compiles_each_kernel_once(iea15):
         set_threads(pool)
         try:
             sim = FloatingTurbine(iea15, model, disk.with_threads(threads), field,
-                                  PaperController(iea15, cs, strategy("modified"), dt), "rotor_average",
+                                  PaperController(iea15, cs, strategy("modified"), DT), "rotor_average",
                                   parallel_region=region)
             ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque)
         finally:

@@ -12,6 +12,7 @@ import pytest
 
 from fowtsim._numerics import fetch_add, njit, prange, set_threads
 from fowtsim.errors import ModelError
+from tests.sim.small_cases import DT, small_turbulent_case
 
 # the dynamic inflow reads the stations after they are solved, as the quasi-steady rotor does:
 # one of them keeps the test short (each is a compilation of the threaded loop)
@@ -25,23 +26,10 @@ def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15, monkeypatch
 
     import fowtsim.sim.floating as floating
     from fowtsim.aero.dynamic_inflow import DynamicInflow
-    from fowtsim.cases.control_study import control_schedule
     from fowtsim.control.strategies import PaperController, strategy
-    from fowtsim.io.platforms import load_platform
     from fowtsim.sim.floating import FloatingTurbine
-    from fowtsim.sim.platform import PlatformModel
-    from fowtsim.waves.realisation import WaveRealisation
-    from fowtsim.wind.turbulence import TurbulenceSpec, generate_turbulence
 
-    duration, dt = 40.0, 13.1 / 200
-    platform = load_platform("VolturnUS-S")
-    cs, schedule, disk = control_schedule(iea15, n_radial=12, n_azimuth=8)
-    field = generate_turbulence(TurbulenceSpec(mean_speed=12.0, duration=duration + dt, dt=dt, turbulence_class="B",
-                                               seed=3, n_y=9, n_z=9))
-    waves = WaveRealisation.irregular_jonswap(8.5, 13.1, gamma=2.75, duration=duration + dt, dt=dt, seed=3,
-                                              depth=platform.water_depth)
-    model = PlatformModel.build(platform, waves, dt=dt, duration=duration, wave_ramp=10.0)
-    op = schedule.operating_point(12.0)
+    model, field, cs, schedule, disk, op = small_turbulent_case(iea15, 40.0)
     helper = floating.team_helper
 
     def late_helper(h, team, platform, state, rotor, work):  # joins some 50 steps into each chunk
@@ -66,7 +54,7 @@ def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15, monkeypatch
             monkeypatch.setattr(floating, "team_helper", team_helper)
             try:
                 d = disk.with_inflow(DynamicInflow(inflow)).with_threads(threads)
-                sim = FloatingTurbine(iea15, model, d, field, PaperController(iea15, cs, strategy("modified"), dt),
+                sim = FloatingTurbine(iea15, model, d, field, PaperController(iea15, cs, strategy("modified"), DT),
                                       "rotor_average", thrust_ramp=10.0, parallel_region=region)
                 q0 = sim.steady_pose(op.rotor_speed, op.pitch, op.generator_torque, iterations=0)
                 ds = sim.run(op.rotor_speed, op.pitch, op.generator_torque, q0=q0,
@@ -92,7 +80,7 @@ def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15, monkeypatch
         assert shares[inflow, "team, no helper"] == (12, 0)  # the lead alone took them all
         assert shares[inflow, "one"] is None
     with pytest.raises(ModelError, match="parallel_region must be one of"):
-        FloatingTurbine(iea15, model, disk, field, PaperController(iea15, cs, strategy("modified"), dt),
+        FloatingTurbine(iea15, model, disk, field, PaperController(iea15, cs, strategy("modified"), DT),
                         parallel_region="sectors")
 
 
