@@ -125,9 +125,9 @@ def stations_beside_held_loads(grid, q, v, body_points, platform_rot, sector_xyz
     for packet in prange(disk.threads):
         # a signed index (prange's is unsigned), and the team's lead a variable 0: one
         # compiled packet for the three callers
-        n_eval += packet_stations(np.int64(packet), grid, q, v, body_points, platform_rot, sector_xyz, sector_vel, rot, wind_in,
-                                  offsets, weights, wind, omega, pitch, disk, memory, t, step, y_pred, rad, exc,
-                                  vel_hist, head, held, drag, mooring, hv, loads, claims, terms)
+        n_eval += packet_stations(np.int64(packet), grid, q, v, body_points, platform_rot, sector_xyz, sector_vel,
+                                  rot, wind_in, offsets, weights, wind, omega, pitch, disk, memory, t, step, y_pred,
+                                  rad, exc, vel_hist, head, held, drag, mooring, hv, loads, claims, terms)
     return n_eval
 
 
@@ -298,11 +298,11 @@ def _rotor_with_team(stations, t, step, y_pred, pitch, torque, scale, rotor, gea
     team.values[1] = pitch
     for h in range(1, team.threads):
         atomic_store(sync, TEAM_SLOTS * h, 4 * step + TEAM_OPEN)
-    solved = packet_stations(unliteral(0), rotor.wind, q, v, rotor.geometry.body_points, kin.platform_rot, kin.sector_xyz,
-                             kin.sector_vel, kin.rot, work.wind_in, sample.offsets, sample.weights, work.wind_shaft,
-                             omega, pitch, rotor.disk, rotor.memory, t, step, y_pred, platform.radiation,
-                             platform.excitation, state.vel_hist, state.counters[1], held, platform.drag,
-                             platform.mooring, state.hv, loads, claims, terms)
+    solved = packet_stations(unliteral(0), rotor.wind, q, v, rotor.geometry.body_points, kin.platform_rot,
+                             kin.sector_xyz, kin.sector_vel, kin.rot, work.wind_in, sample.offsets, sample.weights,
+                             work.wind_shaft, omega, pitch, rotor.disk, rotor.memory, t, step, y_pred,
+                             platform.radiation, platform.excitation, state.vel_hist, state.counters[1], held,
+                             platform.drag, platform.mooring, state.hv, loads, claims, terms)
     # every station is claimed; a helper that joined may still solve its last ones, one
     # that did not is shut out of this step (it will have touched nothing)
     for h in range(1, team.threads):
