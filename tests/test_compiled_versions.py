@@ -1,7 +1,7 @@
 """A kernel is compiled once for one set of argument types: a constant passed to a compiled
 function (``True``, ``0``, a row number) or a prange's unsigned index made numba compile it
 again for that constant or that integer type (2026-12-25: the BEMT's station solve four
-times over, the rotor step seven; a third of the test suite's compile time). Kind:
+times over, the rotor step seven; a quarter of the test suite's compile time). Kind:
 regression of the compile time, which the benchmarks do not see (they run warm)."""
 
 from __future__ import annotations
