@@ -67,6 +67,9 @@ def test_floating_cases_run_and_summarise(tmp_path):
     ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12},
       "control": {"strategy": "modified", "parameters": {"hub_velocity_filter": 0.0}}},
      "hub_velocity_filter must be positive, got 0.0"),
+    ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12},
+      "control": {"strategy": "modified", "parameters": {"hub_velocity_washout": "-0.1 Hz"}}},
+     r"hub_velocity_washout must be zero \(none\) or positive, got -0.628"),
 ])
 def test_bad_floating_cases_name_the_key(data, message):
     with pytest.raises(InputFileError, match=message):

@@ -108,6 +108,31 @@ def test_closed_loop_settles_to_the_schedule(iea15, setup, wind):
     assert_within_limits(ds, iea15.limits, dt)
 
 
+@pytest.mark.parametrize("washout", [0.0, 0.2])
+def test_hub_velocity_washout_is_a_first_order_high_pass_on_the_feedback(iea15, setup, washout):
+    """A step of the hub velocity reaches the pitch through k_beta_linear (the low-pass made
+    transparent): held without the washout (the paper's controller), decaying as
+    exp(-w t) with it; the operating point and the PI loop do not see it."""
+    _, _, _, cs = setup
+    dt, wind, step = 0.05, 16.0, 0.01
+    omega_ref = float(np.interp(wind, cs.wind_speed, cs.rotor_speed))
+    k_beta = float(np.interp(wind, cs.wind_speed, cs.k_beta_linear))
+    controller = PaperController(iea15, cs, strategy("modified", hub_velocity_filter=1e3,
+                                                     hub_velocity_washout=washout), dt)
+    pitch = float(np.interp(wind, cs.wind_speed, cs.pitch))
+    torque = float(np.interp(wind, cs.wind_speed, cs.generator_torque))
+    answer = []
+    for n in range(400):
+        cmd = controller.step(Measurements(n * dt, omega_ref, omega_ref * iea15.drivetrain.gearbox_ratio, pitch,
+                                           torque, wind_signal=wind, hub_velocity=step if n > 0 else 0.0))
+        pitch, torque = cmd.pitch[0], cmd.torque
+        answer.append(pitch)
+    n = np.arange(1, 400)
+    assert k_beta < 0  # the thrust-neutral gain above rated: pitch to feather as the hub moves upwind
+    np.testing.assert_allclose(np.array(answer[1:]) - answer[0], k_beta * step * np.exp(-washout * n * dt),
+                               rtol=1e-6)
+
+
 def test_bad_controller_parameters(iea15, setup):
     _, _, points, cs = setup
     with pytest.raises(ControlError, match="pitch_omega must be positive"):

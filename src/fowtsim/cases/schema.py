@@ -246,8 +246,8 @@ class Control(_Strict):
     parameters: dict[str, float | bool | str] = Field(
         default_factory=dict,
         description="overrides of the paper-family strategy's parameters, checked when the case is read: "
-                    "pitch_omega, torque_omega, wind_filter, hub_velocity_filter [rad/s], pitch_zeta, "
-                    "torque_zeta [-], constant_k_beta [deg/(m/s)], max_pitch_rate [deg/s] (a number in "
+                    "pitch_omega, torque_omega, wind_filter, hub_velocity_filter, hub_velocity_washout "
+                    "[rad/s; the washout 0: none], pitch_zeta, torque_zeta [-], constant_k_beta [deg/(m/s)], max_pitch_rate [deg/s] (a number in "
                     "that unit, or a string with a unit: \"8 deg/s\"), relative_wind, "
                     "k_tau [true/false], k_beta [none/constant/scheduled], feedback_form "
                     "[linearised/schedule], gain_fit_low, gain_fit_high [m/s above rated: the band "
@@ -267,7 +267,8 @@ class Control(_Strict):
 _RATE = {"rad/s": 1.0, "deg/s": math.pi / 180.0, "Hz": 2.0 * math.pi}
 STRATEGY_PARAMETER_UNITS = {
     "pitch_omega": ("rad/s", _RATE), "torque_omega": ("rad/s", _RATE), "wind_filter": ("rad/s", _RATE),
-    "hub_velocity_filter": ("rad/s", _RATE), "pitch_zeta": ("-", {"-": 1.0}), "torque_zeta": ("-", {"-": 1.0}),
+    "hub_velocity_filter": ("rad/s", _RATE), "hub_velocity_washout": ("rad/s", _RATE),
+    "pitch_zeta": ("-", {"-": 1.0}), "torque_zeta": ("-", {"-": 1.0}),
     "constant_k_beta": ("deg/(m/s)", {"deg/(m/s)": math.pi / 180.0, "rad/(m/s)": 1.0}),
     "max_pitch_rate": ("deg/s", {"deg/s": math.pi / 180.0, "rad/s": 1.0}),
     "gain_fit_low": ("m/s", {"m/s": 1.0}), "gain_fit_high": ("m/s", {"m/s": 1.0}),

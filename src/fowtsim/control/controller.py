@@ -2,7 +2,9 @@
 Python interface every controller follows.
 
 One step, every control period dt:
-1. first-order low-pass filters on the wind-speed signal and the hub fore-aft velocity;
+1. first-order low-pass filters on the wind-speed signal and the hub fore-aft velocity
+   (x_hub_f); for the feedback of step 5 only, an optional first-order high-pass
+   (washout) of x_hub_f, x_hub_w = x_hub_f - lowpass(x_hub_f) (off by default);
 2. the operating-point speed V_op = V_f - relative * x_hub_f (``relative`` = 1: the
    paper's relative wind speed; 0: the inflow wind of the conventional controller);
 3. the schedule at V_op: reference rotor speed, steady pitch and torque, the PI gains,
@@ -11,7 +13,8 @@ One step, every control period dt:
    rated (Eqs. 12-20), blended by a smooth weight over +-0.5 m/s around rated wind; each
    integrator integrates its weighted error, stops while its actuator is saturated (no
    wind-up) and, once its loop is wholly inactive, leaks to zero (time constant 5 s);
-5. platform-motion feedback beta_c = k_beta x_hub_f, tau_c = k_tau x_hub_f (Eqs. 21-22);
+5. platform-motion feedback beta_c = k_beta x_hub_w, tau_c = k_tau x_hub_w (Eqs. 21-22;
+   x_hub_w = x_hub_f without the washout);
    a constant k_beta, and a scheduled one when ``P_KBETA_WEIGHTED`` is set (the linearised
    modified strategy), act with the pitch loop's region weight;
 6. actuator limits: pitch range and rate, torque range and slew.
@@ -29,13 +32,13 @@ import numpy as np
 from fowtsim._numerics import njit
 
 # state slots
-S_WIND, S_XDOT, S_INT_PITCH, S_INT_TORQUE, S_PITCH, S_TORQUE, S_READY = range(7)
-N_STATE = 7
+S_WIND, S_XDOT, S_INT_PITCH, S_INT_TORQUE, S_PITCH, S_TORQUE, S_READY, S_XDOT_SLOW = range(8)
+N_STATE = 8
 # parameter slots (scalars)
 (P_DT, P_WIND_FILTER, P_XDOT_FILTER, P_RELATIVE, P_RATED_WIND, P_PITCH_MIN, P_PITCH_MAX,
  P_PITCH_RATE, P_TORQUE_MAX, P_TORQUE_RATE, P_KBETA_SCALE, P_KTAU_SCALE, P_KBETA_CONST,
- P_KBETA_WEIGHTED) = range(14)
-N_PARAM = 14
+ P_KBETA_WEIGHTED, P_XDOT_WASHOUT) = range(15)
+N_PARAM = 15
 SWITCH_HALF_WIDTH = 0.5  # m/s around rated wind
 LEAK_TIME = 5.0          # s, decay of the inactive integrator
 
@@ -82,6 +85,7 @@ def controller_step(omega, wind, x_hub_dot, controller, out):
     if state[S_READY] == 0.0:
         state[S_WIND] = wind
         state[S_XDOT] = x_hub_dot
+        state[S_XDOT_SLOW] = x_hub_dot
         state[S_READY] = 1.0
     # 1. filters (exact discretisation of a first-order low pass)
     a_w = 1.0 - math.exp(-dt * param[P_WIND_FILTER])
@@ -89,6 +93,10 @@ def controller_step(omega, wind, x_hub_dot, controller, out):
     state[S_WIND] += a_w * (wind - state[S_WIND])
     state[S_XDOT] += a_x * (x_hub_dot - state[S_XDOT])
     xdot = state[S_XDOT]
+    # the washout: the feedback sees the filtered hub velocity less its slow part
+    washout = param[P_XDOT_WASHOUT]
+    state[S_XDOT_SLOW] += (1.0 - math.exp(-dt * washout)) * (xdot - state[S_XDOT_SLOW])
+    x_feedback = xdot - state[S_XDOT_SLOW] if washout > 0.0 else xdot
     # 2-3. operating point and schedule
     v_op = state[S_WIND] - param[P_RELATIVE] * xdot
     omega_ref = _lookup(v_op, grid, table, R_OMEGA)
@@ -113,22 +121,22 @@ def controller_step(omega, wind, x_hub_dot, controller, out):
     pitch_prev = state[S_PITCH]
     torque_prev = state[S_TORQUE]
     # pitch loop
-    trial = pitch_ss + w_pitch * (kp_b * err + ki_b * state[S_INT_PITCH]) + k_beta * xdot
+    trial = pitch_ss + w_pitch * (kp_b * err + ki_b * state[S_INT_PITCH]) + k_beta * x_feedback
     saturated = (trial >= param[P_PITCH_MAX] and err > 0.0) or (trial <= param[P_PITCH_MIN] and err < 0.0)
     if not saturated:
         state[S_INT_PITCH] += w_pitch * err * dt
     if w_pitch == 0.0:
         state[S_INT_PITCH] -= leak * state[S_INT_PITCH]
-    pitch = pitch_ss + w_pitch * (kp_b * err + ki_b * state[S_INT_PITCH]) + k_beta * xdot
+    pitch = pitch_ss + w_pitch * (kp_b * err + ki_b * state[S_INT_PITCH]) + k_beta * x_feedback
     # torque loop
     w_torque = 1.0 - w_pitch
-    trial = torque_ss + w_torque * (kp_t * err + ki_t * state[S_INT_TORQUE]) + k_tau * xdot
+    trial = torque_ss + w_torque * (kp_t * err + ki_t * state[S_INT_TORQUE]) + k_tau * x_feedback
     saturated = (trial >= param[P_TORQUE_MAX] and err > 0.0) or (trial <= 0.0 and err < 0.0)
     if not saturated:
         state[S_INT_TORQUE] += w_torque * err * dt
     if w_torque == 0.0:
         state[S_INT_TORQUE] -= leak * state[S_INT_TORQUE]
-    torque = torque_ss + w_torque * (kp_t * err + ki_t * state[S_INT_TORQUE]) + k_tau * xdot
+    torque = torque_ss + w_torque * (kp_t * err + ki_t * state[S_INT_TORQUE]) + k_tau * x_feedback
     # 6. actuator limits
     pitch = min(max(pitch, param[P_PITCH_MIN]), param[P_PITCH_MAX])
     step = param[P_PITCH_RATE] * dt

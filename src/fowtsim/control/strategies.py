@@ -27,6 +27,13 @@ class StrategyParameters:
     from the inflow wind (the conventional controller). Filters are first-order low-pass
     corner frequencies [rad/s].
 
+    ``hub_velocity_washout`` [rad/s]: the corner of a first-order high-pass (washout) on the
+    filtered hub velocity that the k_beta and k_tau feedback sees (the operating point keeps
+    the low-passed signal); 0, the default and the paper's controller, is none. With it the
+    feedback leaves the rotor's own aerodynamic damping to the platform's slow motion and
+    part of it at the platform-pitch resonance: between the modified strategy (0) and the
+    same controller without feedback (large), docs/paper-comparison-notes.md.
+
     ``gain_fit_low``, ``gain_fit_high`` [m/s above rated]: the band over which a straight
     line is fitted to the pitch gains of Eqs. (16-17) and below which the line replaces them
     (the paper's "linear fits at near-rated operating point", no band given;
@@ -58,6 +65,7 @@ class StrategyParameters:
     k_tau: bool = False
     wind_filter: float = 0.5
     hub_velocity_filter: float = 1.0
+    hub_velocity_washout: float = 0.0  # rad/s; 0: no washout
     max_pitch_rate: float | None = None  # rad/s; None: the turbine's (2 deg/s for the IEA 15 MW)
     feedback_form: str = "schedule"
     gain_fit_low: float = DEFAULT_NEAR_RATED_FIT[0]   # m/s above rated
@@ -70,6 +78,8 @@ class StrategyParameters:
                     "hub_velocity_filter"):
             if not getattr(self, key) > 0:
                 raise ControlError(f"{key} must be positive, got {getattr(self, key)}")
+        if not self.hub_velocity_washout >= 0:
+            raise ControlError(f"hub_velocity_washout must be zero (none) or positive, got {self.hub_velocity_washout}")
         if self.feedback_form not in FEEDBACK_FORMS:
             raise ControlError(f"feedback_form must be one of {', '.join(FEEDBACK_FORMS)}, "
                                f"got {self.feedback_form!r}")
@@ -130,6 +140,7 @@ class PaperController(Controller):
         p[kernel.P_DT] = dt
         p[kernel.P_WIND_FILTER] = params.wind_filter
         p[kernel.P_XDOT_FILTER] = params.hub_velocity_filter
+        p[kernel.P_XDOT_WASHOUT] = params.hub_velocity_washout
         # the linearised form carries the relative wind in its gains, not in the look-up
         p[kernel.P_RELATIVE] = 1.0 if params.relative_wind and not linearised else 0.0
         p[kernel.P_RATED_WIND] = schedule.rated_wind_speed
