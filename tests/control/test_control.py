@@ -133,6 +133,34 @@ def test_hub_velocity_washout_is_a_first_order_high_pass_on_the_feedback(iea15, 
                                rtol=1e-6)
 
 
+def test_modified_strategy_with_an_infinite_washout_is_the_detuned_controller(iea15, setup):
+    """The linearised modified strategy is the detuned controller of the same gains (inflow
+    operating point, omega_des 0.04) plus its hub-velocity feedback: with a washout that
+    lets no hub velocity through, the two command the same pitch and torque to the bit
+    (docs/paper-comparison-notes.md, "The feedback's frequency shaping")."""
+    _, _, _, cs = setup
+    dt = 0.05
+    rng = np.random.default_rng(7)
+    modified = PaperController(iea15, cs, strategy("modified", hub_velocity_washout=1e9), dt)
+    detuned = PaperController(iea15, cs, strategy("detuned", pitch_omega=0.04), dt)
+    plain = PaperController(iea15, cs, strategy("modified"), dt)
+    state = {c: (0.0, float(cs.generator_torque[0])) for c in (modified, detuned, plain)}
+    differs = 0
+    for n in range(2000):
+        wind = 11.0 + 1.5 * np.sin(0.02 * n) + 0.5 * rng.standard_normal()
+        omega = 0.79 + 0.02 * rng.standard_normal()
+        m = dict(time=n * dt, rotor_speed=omega, generator_speed=omega, wind_signal=wind,
+                 hub_velocity=0.8 * np.sin(0.011 * n) + 0.2 * rng.standard_normal())
+        out = {}
+        for c in state:
+            pitch, torque = state[c]
+            cmd = c.step(Measurements(pitch=pitch, torque=torque, **m))
+            state[c] = out[c] = (cmd.pitch[0], cmd.torque)
+        assert out[modified] == out[detuned], n
+        differs += out[plain] != out[detuned]
+    assert differs > 1500  # the feedback acts (alike: both commands on a rate or range limit)
+
+
 def test_bad_controller_parameters(iea15, setup):
     _, _, points, cs = setup
     with pytest.raises(ControlError, match="pitch_omega must be positive"):

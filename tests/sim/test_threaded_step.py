@@ -47,7 +47,7 @@ def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15, monkeypatch
     configs = {"one": (1, 1, "loop", helper), "step": (2, 2, "step", helper), "step, pool of one": (1, 2, "step", helper),
                "team": (2, 2, "loop", helper), "team, no helper": (2, 2, "loop", lambda *args: None),
                "team, late helper": (2, 2, "loop", late_helper)}
-    runs, shares = {}, {}
+    runs, shares, helper_steps = {}, {}, {}
     for inflow in INFLOWS:
         for name, (pool, threads, region, team_helper) in configs.items():
             set_threads(pool)
@@ -63,6 +63,7 @@ def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15, monkeypatch
                 set_threads(1)
             runs[inflow, name] = ds
             shares[inflow, name] = sim.last_share_out
+            helper_steps[inflow, name] = sim.last_helper_steps
     for inflow in INFLOWS:
         one = runs[inflow, "one"]
         for name in configs:
@@ -75,7 +76,10 @@ def test_two_threads_give_the_one_thread_channels_bit_for_bit(iea15, monkeypatch
             from_hub, from_tip = shares[inflow, name]
             assert from_hub + from_tip == 12 and from_hub >= 0 and from_tip >= 0
         for name in ("team", "team, late helper"):
-            assert shares[inflow, name][1] > 0  # the helper took stations in the last step
+            # the helper solved stations (in the last step too, unless the host held its thread
+            # back then: a busy host did, 2026-12-25)
+            assert helper_steps[inflow, name] > 0
+        assert helper_steps[inflow, "team, no helper"] == 0
         assert shares[inflow, "step, pool of one"] == (12, 0)  # one thread in turn: the first packet took them all
         assert shares[inflow, "team, no helper"] == (12, 0)  # the lead alone took them all
         assert shares[inflow, "one"] is None

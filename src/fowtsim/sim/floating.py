@@ -261,8 +261,8 @@ class StationTeam(NamedTuple):
     (1..threads-1), at
     ``TEAM_SLOTS h``: its step's state (``4 k + 1``: step k's stations open, ``+ 2``: it
     joined them, ``+ 3``: the lead closed them without it; -1: stop), the last step it
-    finished, its residual evaluations. ``values``: the step's time [s] and blade pitch
-    [rad]."""
+    finished, its residual evaluations in that step, the steps of the chunk it solved
+    stations in. ``values``: the step's time [s] and blade pitch [rad]."""
 
     sync: np.ndarray
     values: np.ndarray
@@ -348,6 +348,8 @@ def team_helper(h, team, platform, state, rotor, work):
                                  state.counters[1], work.held, platform.drag, platform.mooring, state.hv, work.loads,
                                  rwork.claims, terms)
         sync[slot + 2] = n_eval
+        if n_eval > 0:
+            sync[slot + 3] += 1  # read once the chunk's helpers have stopped
         atomic_store(sync, slot + 1, step)
 
 
@@ -575,6 +577,7 @@ class FloatingTurbine:
         self.apex_body = self.rotor.apex_body
         self.ramp = wave_ramp_factor(np.arange(self.platform.n_steps + 1) * self.platform.dt, self.thrust_ramp)
         self.last_share_out = None  # set by run() on a threaded disk: (first thread's, others') stations, last step
+        self.last_helper_steps = 0  # set by run() with a team: the steps its helpers solved stations in, summed
 
     # -- set-up ------------------------------------------------------------------------
     def rotor_loads_at(self, q: np.ndarray, rotor_speed: float, pitch: float, torque: float) -> np.ndarray:
@@ -643,6 +646,7 @@ class FloatingTurbine:
         run, meta = self.prepare(rotor_speed, pitch, torque, q0, v0, external_force, meta)
         rec = run.records
         self.last_share_out = None
+        self.last_helper_steps = 0
         try:
             if model.mooring_model != "moordyn" and compiled_controller(self.controller):
                 self._initial(run, pitch, torque)
@@ -711,6 +715,7 @@ class FloatingTurbine:
             team.sync[::TEAM_SLOTS] = TEAM_STOP  # also when the lead did not run (the helpers stop on it)
             for thread in helpers:
                 thread.join()
+            self.last_helper_steps += int(team.sync[TEAM_SLOTS + 3::TEAM_SLOTS].sum())
 
     def _python_loop(self, run: _Run, pitch, torque, progress) -> int:
         """Each step from Python (a controller without arrays, MoorDyn lines): the same
