@@ -322,6 +322,8 @@ def _numbers(text: str, option: str) -> list[float]:
 @click.option("--winds", default="8:20:1", show_default=True, help="Mean wind speeds [m/s]: 8,10,12 or 8:20:1.")
 @click.option("--parameter", default=None, help="A strategy parameter to map as well (e.g. pitch_omega).")
 @click.option("--values", "values_text", default=None, help="Its values: 0.1,0.2,0.3 or 0.05:0.4:0.05.")
+@click.option("--set", "fixed", multiple=True, metavar="NAME=VALUE",
+              help="A strategy parameter held at one value in every decay (repeatable), e.g. pitch_kp_min=0.")
 @click.option("--offset", default=2.0, show_default=True, type=float, help="Initial pitch offset [deg].")
 @click.option("--duration", default=400.0, show_default=True, type=float, help="Decay duration [s].")
 @click.option("--dt", default=0.1, show_default=True, type=float, help="Time step [s].")
@@ -335,8 +337,8 @@ def _numbers(text: str, option: str) -> list[float]:
 @click.option("--serial", is_flag=True, help="Run in this process.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
               default=Path("results/stability"), show_default=True, help="Output folder (resumed).")
-def stability(strategies, winds, parameter, values_text, offset, duration, dt, mass_preset, rotor, dofs, workers,
-              serial, out_dir) -> None:
+def stability(strategies, winds, parameter, values_text, fixed, offset, duration, dt, mass_preset, rotor, dofs,
+              workers, serial, out_dir) -> None:
     """Stability map: the damping ratio of the platform-pitch mode from coupled free
     decays in steady wind, over wind speed and strategy (and one controller parameter);
     negative means the oscillation grows (the negative damping of Section 4.2.1).
@@ -347,12 +349,18 @@ def stability(strategies, winds, parameter, values_text, offset, duration, dt, m
 
     if (parameter is None) != (values_text is None):
         raise click.BadParameter("give --parameter and --values together", param_hint="--parameter")
+    held = {}
+    for item in fixed:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip() or not value.strip():
+            raise click.BadParameter(f"{item!r}: give NAME=VALUE, e.g. pitch_kp_min=0", param_hint="--set")
+        held[key.strip()] = _parameter_value(value.strip())
     try:
         cases = stability_cases([x.strip() for x in strategies.split(",") if x.strip()], _numbers(winds, "--winds"),
                                 parameter=parameter,
                                 values=_numbers(values_text, "--values") if values_text else (), offset_deg=offset,
                                 duration=duration, dt=dt, mass=mass_preset, rotor=tuple(rotor),
-                                dofs=[x.strip() for x in dofs.split(",") if x.strip()])
+                                dofs=[x.strip() for x in dofs.split(",") if x.strip()], fixed=held)
     except _USER_ERRORS as exc:
         _fail(exc)
     with _progress("stability map") as progress:
@@ -365,6 +373,17 @@ def stability(strategies, winds, parameter, values_text, offset, duration, dt, m
                    f"{t['period_s'][k]:7.2f} {t['damping_ratio'][k]:8.4f}")
     for f in result["files"]:
         click.echo(f"wrote {f}")
+
+
+def _parameter_value(text: str) -> float | bool | str:
+    """A strategy parameter's value as a case file would give it: a number, true/false, or
+    the text (a name, or a number with its unit: the case schema checks it)."""
+    if text.lower() in ("true", "false"):
+        return text.lower() == "true"
+    try:
+        return float(text)
+    except ValueError:
+        return text
 
 
 def _print_statistics(name: str, result) -> None:

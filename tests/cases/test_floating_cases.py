@@ -70,6 +70,9 @@ def test_floating_cases_run_and_summarise(tmp_path):
     ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12},
       "control": {"strategy": "modified", "parameters": {"hub_velocity_washout": "-0.1 Hz"}}},
      r"hub_velocity_washout must be zero \(none\) or positive, got -0.628"),
+    ({"kind": "floating-turbine", "wind": {"kind": "steady", "mean": 12},
+      "control": {"strategy": "modified", "parameters": {"pitch_kp_min": "0 rad/s"}}},
+     r"parameters.pitch_kp_min: expected a number in s or with one of the units s, got '0 rad/s'"),
 ])
 def test_bad_floating_cases_name_the_key(data, message):
     with pytest.raises(InputFileError, match=message):

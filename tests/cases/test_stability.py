@@ -54,3 +54,14 @@ def test_a_map_with_roll_held_keeps_roll_at_zero_and_the_modified_pitch_damped(t
     bad = CliRunner().invoke(main, ["stability", "--winds", "24", "--dofs", "surge,rol", "--serial",
                                     "--out", str(tmp_path / "bad")])
     assert bad.exit_code != 0 and "dofs" in bad.output and "rol" in bad.output
+
+
+def test_a_parameter_held_in_every_decay_reaches_each_case():
+    """``--set NAME=VALUE`` (``fixed``): one parameter held while another is mapped; a bad
+    item names the option."""
+    cases = stability_cases(["modified"], [20.0], parameter="hub_velocity_washout", values=[0.0, 0.1],
+                            fixed={"pitch_kp_min": 0.0})
+    assert [c.case.control.parameters for c in cases] == [{"pitch_kp_min": 0.0, "hub_velocity_washout": 0.0},
+                                                           {"pitch_kp_min": 0.0, "hub_velocity_washout": 0.1}]
+    bad = CliRunner().invoke(main, ["stability", "--winds", "20", "--set", "pitch_kp_min", "--serial"])
+    assert bad.exit_code != 0 and "--set" in bad.output and "NAME=VALUE" in bad.output

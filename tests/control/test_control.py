@@ -133,6 +133,30 @@ def test_hub_velocity_washout_is_a_first_order_high_pass_on_the_feedback(iea15, 
                                rtol=1e-6)
 
 
+@pytest.mark.parametrize("kp_min", [None, 0.0])
+def test_pitch_kp_min_bounds_the_proportional_answer(iea15, setup, kp_min):
+    """At 20 m/s Eq. (16) with omega_des 0.04 rad/s gives a negative proportional gain (the
+    rotor's own speed damping exceeds 2 zeta omega_des); ``pitch_kp_min`` 0 removes it: the
+    first step's answer to a speed error is then the integral's alone."""
+    _, _, points, cs = setup
+    wind, err, dt = 20.0, 0.002, 0.05  # rad/s: an answer within one step of the pitch rate limit
+    p = min(points, key=lambda q: abs(q.wind_speed - wind))
+    assert p.wind_speed == wind
+    a = p.dtau_domega / iea15.rotor_inertia
+    assert -a > 2 * cs.pitch_tuning[1] * cs.pitch_tuning[0]  # the sign change's condition, Eq. (16)
+    kp = float(np.interp(wind, cs.wind_speed, cs.pitch_kp))
+    ki = float(np.interp(wind, cs.wind_speed, cs.pitch_ki))
+    assert kp < 0
+    omega_ref = float(np.interp(wind, cs.wind_speed, cs.rotor_speed))
+    pitch = float(np.interp(wind, cs.wind_speed, cs.pitch))
+    controller = PaperController(iea15, cs, strategy("modified", pitch_kp_min=kp_min), dt)
+    cmd = controller.step(Measurements(0.0, omega_ref + err, omega_ref + err, pitch,
+                                       float(np.interp(wind, cs.wind_speed, cs.generator_torque)),
+                                       wind_signal=wind))
+    expected = (kp if kp_min is None else max(kp, kp_min)) * err + ki * err * dt
+    assert cmd.pitch[0] - pitch == pytest.approx(expected, rel=1e-6, abs=1e-12)
+
+
 def test_modified_strategy_with_an_infinite_washout_is_the_detuned_controller(iea15, setup):
     """The linearised modified strategy is the detuned controller of the same gains (inflow
     operating point, omega_des 0.04) plus its hub-velocity feedback: with a washout that

@@ -251,7 +251,8 @@ class Control(_Strict):
                     "that unit, or a string with a unit: \"8 deg/s\"), relative_wind, "
                     "k_tau [true/false], k_beta [none/constant/scheduled], feedback_form "
                     "[linearised/schedule], gain_fit_low, gain_fit_high [m/s above rated: the band "
-                    "of the pitch gains' near-rated line, default 2 and 6]; for strategy python, the "
+                    "of the pitch gains' near-rated line, default 2 and 6], pitch_kp_min [s: a floor on "
+                    "the pitch loop's proportional gain, none by default]; for strategy python, the "
                     "arguments of the user's class")
     discon: str | None = Field(None, description="DISCON.IN for strategy rosco (default: the UMaineSemi one)")
     python: str | None = Field(None, description="'module:Class' of a user controller for strategy python")
@@ -272,6 +273,7 @@ STRATEGY_PARAMETER_UNITS = {
     "constant_k_beta": ("deg/(m/s)", {"deg/(m/s)": math.pi / 180.0, "rad/(m/s)": 1.0}),
     "max_pitch_rate": ("deg/s", {"deg/s": math.pi / 180.0, "rad/s": 1.0}),
     "gain_fit_low": ("m/s", {"m/s": 1.0}), "gain_fit_high": ("m/s", {"m/s": 1.0}),
+    "pitch_kp_min": ("s", {"s": 1.0}),
 }
 _NUMBER_WITH_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(\S.*?)?\s*$")
 

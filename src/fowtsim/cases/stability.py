@@ -28,15 +28,19 @@ def stability_cases(strategies: Sequence[str], wind_speeds: Sequence[float], *, 
                     values: Sequence[float] = (), offset_deg: float = 2.0, duration: float = 400.0,
                     dt: float = 0.1, mass: str = "paper-table1", platform: str = "VolturnUS-S",
                     turbine: str = "IEA-15-240-RWT", rotor: tuple[int, int] = (50, 36),
-                    name: str = "stability", dofs: Sequence[str] | None = None) -> list[SweepCase]:
+                    name: str = "stability", dofs: Sequence[str] | None = None,
+                    fixed: dict | None = None) -> list[SweepCase]:
     """The coupled free-decay cases of a map (validated); ``dofs``: the platform DOFs that
-    move (default all six; holding roll shows whether a mode is pitch alone)."""
+    move (default all six; holding roll shows whether a mode is pitch alone); ``fixed``:
+    strategy parameters held at one value in every case (``control.parameters``)."""
     base = {"kind": "floating-turbine", "turbine": turbine, "platform": platform, "mass": mass,
             "duration": duration, "dt": dt, "rotor": {"n_radial": rotor[0], "n_azimuth": rotor[1]},
             "waves": {"kind": "still"}, "wind": {"kind": "steady", "mean": 12.0, "shear": 0.0},
             "initial": {"pitch": offset_deg}, "output": {"plots": False}}
     if dofs is not None:
         base["dofs"] = list(dofs)
+    if fixed:
+        base["control"] = {"parameters": dict(fixed)}
     matrix: dict[str, list] = {"control.strategy": list(strategies), "wind.mean": [float(v) for v in wind_speeds]}
     if parameter is not None:
         matrix[f"control.parameters.{parameter}"] = [float(v) for v in values]

@@ -27,6 +27,11 @@ class StrategyParameters:
     from the inflow wind (the conventional controller). Filters are first-order low-pass
     corner frequencies [rad/s].
 
+    ``pitch_kp_min`` [s, rad per rad/s]: a lower bound on the pitch loop's proportional gain
+    (None, the default: Eqs. 16-17 as they are). With omega_des 0.04 rad/s Eq. (16) turns
+    negative where the rotor's own speed damping exceeds 2 zeta omega_des (above about
+    13 m/s for the IEA 15 MW): the loop then cancels part of that damping. 0 keeps it.
+
     ``hub_velocity_washout`` [rad/s]: the corner of a first-order high-pass (washout) on the
     filtered hub velocity that the k_beta and k_tau feedback sees (the operating point keeps
     the low-passed signal); 0, the default and the paper's controller, is none. With it the
@@ -66,6 +71,7 @@ class StrategyParameters:
     wind_filter: float = 0.5
     hub_velocity_filter: float = 1.0
     hub_velocity_washout: float = 0.0  # rad/s; 0: no washout
+    pitch_kp_min: float | None = None  # s; None: Eq. (16) unbounded
     max_pitch_rate: float | None = None  # rad/s; None: the turbine's (2 deg/s for the IEA 15 MW)
     feedback_form: str = "schedule"
     gain_fit_low: float = DEFAULT_NEAR_RATED_FIT[0]   # m/s above rated
@@ -78,6 +84,8 @@ class StrategyParameters:
                     "hub_velocity_filter"):
             if not getattr(self, key) > 0:
                 raise ControlError(f"{key} must be positive, got {getattr(self, key)}")
+        if self.pitch_kp_min is not None and not np.isfinite(self.pitch_kp_min):
+            raise ControlError(f"pitch_kp_min must be a finite gain in s, got {self.pitch_kp_min}")
         if not self.hub_velocity_washout >= 0:
             raise ControlError(f"hub_velocity_washout must be zero (none) or positive, got {self.hub_velocity_washout}")
         if self.feedback_form not in FEEDBACK_FORMS:
@@ -129,7 +137,8 @@ class PaperController(Controller):
         table[kernel.R_OMEGA] = schedule.rotor_speed
         table[kernel.R_PITCH] = schedule.pitch
         table[kernel.R_TORQUE] = schedule.generator_torque
-        table[kernel.R_PKP] = schedule.pitch_kp
+        table[kernel.R_PKP] = (schedule.pitch_kp if params.pitch_kp_min is None
+                               else np.maximum(schedule.pitch_kp, params.pitch_kp_min))
         table[kernel.R_PKI] = schedule.pitch_ki
         table[kernel.R_TKP] = schedule.torque_kp
         table[kernel.R_TKI] = schedule.torque_ki
