@@ -5,6 +5,7 @@ Kind: behaviour of the runner (the physics is checked elsewhere)."""
 from __future__ import annotations
 
 import csv
+import json
 
 import numpy as np
 import pytest
@@ -82,6 +83,8 @@ def test_dask_sweep_writes_each_case_resumes_and_records_failures(tmp_path):
     assert ds.PtfmPitch.dims == ("case", "time") and np.isnan(bad.PtfmPitch.values).all()
     with xr.open_dataset(out / "tiny_mean9_modified.nc") as run:
         assert run.attrs["fowtsim_version"] and run.attrs["numba_version"] and "created_utc" in run.attrs
+        recorded = json.loads(run.attrs["strategy_json"])  # what the strategy resolved to
+        assert recorded["name"] == "modified" and recorded["k_tau"] is True and recorded["pitch_kp_min"] is None
         assert np.array_equal(run.PtfmPitch.values, ok.PtfmPitch.values)
     stamp = (out / "tiny_mean9_modified.nc").stat().st_mtime_ns
     again = run_sweep(cases, out, serial=True)
@@ -97,6 +100,36 @@ def test_dask_sweep_writes_each_case_resumes_and_records_failures(tmp_path):
     _, edited = load_sweep(path)
     with pytest.raises(InputFileError, match="different case under the name tiny_mean9_modified: duration"):
         run_sweep(edited, out, serial=True)
+
+
+def test_results_of_a_strategy_whose_default_changed_since_are_not_taken(tmp_path, monkeypatch):
+    """A named strategy's default changed since a run (no key of the case file changed): its
+    results are refused on resume, whether the run recorded the parameters it resolved to
+    or ran before runs recorded them (compared with the strategies as they were then)."""
+    from dataclasses import replace
+
+    import fowtsim.control.strategies as strategies
+    from fowtsim.cases.sweep import check_same_case
+    from fowtsim.cases.turbine_setup import strategy_meta
+
+    path = tmp_path / "tiny.yaml"
+    path.write_text(SWEEP)
+    _, cases = load_sweep(path)
+    case = next(c for c in cases if c.name == "tiny_mean9_modified")
+    folders = {"recorded": tmp_path / "recorded", "before records": tmp_path / "before"}
+    for kind, folder in folders.items():
+        folder.mkdir()
+        attrs = {"case_json": case.case.model_dump_json()}
+        if kind == "recorded":
+            attrs.update(strategy_meta(case.case.control))
+        xr.Dataset(attrs=attrs).to_netcdf(folder / f"{case.name}.nc")
+        check_same_case(folder, case)  # today's defaults: the same case
+    monkeypatch.setitem(strategies.STRATEGIES, "modified",
+                        replace(strategies.STRATEGIES["modified"], hub_velocity_washout=0.1))
+    for folder in folders.values():
+        with pytest.raises(InputFileError, match=r"hub_velocity_washout \(the strategy's default\) is 0.0 there "
+                                                 r"and 0.1 in this sweep"):
+            check_same_case(folder, case)
 
 
 def test_sweep_command_dry_run_and_serial_run(tmp_path):

@@ -12,7 +12,8 @@ import xarray as xr
 
 from fowtsim.cases.platform_runs import finish_run, save_partial
 from fowtsim.cases.schema import FixedTurbineCase
-from fowtsim.cases.turbine_setup import build_controller, build_wind, initial_operating_point, turbine_schedule
+from fowtsim.cases.turbine_setup import (build_controller, build_wind, initial_operating_point, strategy_meta,
+                                        turbine_schedule)
 from fowtsim.errors import ModelError
 from fowtsim.io.errors import InputFileError
 from fowtsim.io.tables import write_csv
@@ -49,13 +50,14 @@ def run_fixed_case(case: FixedTurbineCase, out_dir: str | Path | None = None,
     try:
         ds = sim.run(case.duration, op.rotor_speed, op.pitch, op.generator_torque)
     except SimulationUnstable as exc:
-        exc.partial.attrs.update(case=case.name, case_json=case.model_dump_json(), mean_wind_speed=mean)
+        exc.partial.attrs.update(case=case.name, case_json=case.model_dump_json(), mean_wind_speed=mean,
+                                 **strategy_meta(case.control))
         save_partial(exc, Path(out_dir) if out_dir is not None else None, case.name)
         raise
     finally:
         if hasattr(controller, "close"):
             controller.close()
-    ds.attrs.update(case=case.name, case_json=case.model_dump_json(), mean_wind_speed=mean)
+    ds.attrs.update(case=case.name, case_json=case.model_dump_json(), mean_wind_speed=mean, **strategy_meta(case.control))
 
     def plot(path):
         from fowtsim.plots.fixed import plot_fixed_series

@@ -16,7 +16,8 @@ import xarray as xr
 
 from fowtsim.cases.platform_runs import _external_series, build_platform, build_waves, finish_run, save_partial
 from fowtsim.cases.schema import FloatingTurbineCase
-from fowtsim.cases.turbine_setup import build_controller, build_wind, initial_operating_point, turbine_schedule
+from fowtsim.cases.turbine_setup import (build_controller, build_wind, initial_operating_point, strategy_meta,
+                                        turbine_schedule)
 from fowtsim.errors import ModelError
 from fowtsim.io.errors import InputFileError
 from fowtsim.io.tables import write_csv
@@ -68,6 +69,7 @@ def run_start(case: FloatingTurbineCase, sim: FloatingTurbine, op) -> tuple[np.n
     offset = np.array([ini.surge, ini.sway, ini.heave, *np.deg2rad([ini.roll, ini.pitch, ini.yaw])])
     q_eq = sim.initial_pose(op.rotor_speed, op.pitch, op.generator_torque)
     meta = {"case": case.name, "case_json": case.model_dump_json(), "mass_preset": case.mass,
+            **strategy_meta(case.control),
             "mean_wind_speed": float(case.wind.mean if case.wind.mean is not None else sim.wind.propagation_speed),
             "rated_rotor_speed_rpm": sim.turbine.limits.rated_rotor_speed * 30 / np.pi}
     return q_eq + offset, _external_series(case, sim.platform.n_steps, sim.platform.dt), meta

@@ -211,18 +211,20 @@ def _failed_for_space(failed: Path) -> bool:
         return False
 
 
-def _stored_case(out: Path, name: str) -> str | None:
-    """The case (as JSON) whose results the folder holds under ``name``, if it says."""
+def _stored_case(out: Path, name: str) -> tuple[str | None, str | None]:
+    """The case (as JSON) whose results the folder holds under ``name``, if it says, and
+    the resolved strategy parameters it ran with (``strategy_json``; None if not recorded)."""
     nc = out / f"{name}.nc"
     if nc.is_file():
         import xarray as xr
 
         with xr.open_dataset(nc) as ds:
-            return ds.attrs.get("case_json")
+            return ds.attrs.get("case_json"), ds.attrs.get("strategy_json")
     failed = out / f"{name}_failed.json"
     if failed.is_file():
-        return json.loads(failed.read_text()).get("case_json")
-    return None
+        record = json.loads(failed.read_text())
+        return record.get("case_json"), record.get("strategy_json")
+    return None, None
 
 
 def _first_difference(a: Any, b: Any, path: str = "") -> tuple[str, Any, Any] | None:
@@ -252,7 +254,7 @@ def _stored_difference(out: Path, c: SweepCase) -> tuple[str, Any, Any] | None:
     run did without it) is no difference, and one whose default does not is set to what
     the old run did (:func:`_as_run_then`); a stored case today's schema refuses is
     compared as it was written."""
-    stored = _stored_case(out, c.name)
+    stored, strategy_then = _stored_case(out, c.name)
     if stored is None:
         return None
     have = _as_run_then(json.loads(stored))
@@ -260,7 +262,29 @@ def _stored_difference(out: Path, c: SweepCase) -> tuple[str, Any, Any] | None:
         have = json.loads(parse_case(have).model_dump_json())
     except (InputFileError, ValidationError, ValueError, TypeError):
         pass  # a key removed or renamed since: compared as written, so it differs
-    return _first_difference(json.loads(c.case.model_dump_json()), have)
+    found = _first_difference(json.loads(c.case.model_dump_json()), have)
+    return found or _strategy_difference(c, strategy_then)
+
+
+def _strategy_difference(c: SweepCase, strategy_then: str | None) -> tuple[str, Any, Any] | None:
+    """The first resolved strategy parameter in which the stored run differs from what the
+    case resolves to today (a strategy's default changed since); a run that did not record
+    them is compared with what the strategies were until they were recorded."""
+    from fowtsim.cases.schema import strategy_overrides
+    from fowtsim.cases.turbine_setup import strategy_meta
+    from fowtsim.control.strategies import unrecorded_parameters
+
+    control = getattr(c.case, "control", None)
+    now = strategy_meta(control).get("strategy_json") if control is not None else None
+    if now is None:
+        return None
+    if strategy_then is not None:
+        then = json.loads(strategy_then)
+    else:
+        then = json.loads(json.dumps(unrecorded_parameters(control.strategy,
+                                                           **strategy_overrides(control.strategy, control.parameters))))
+    found = _first_difference(json.loads(now), then)
+    return None if found is None else (f"control.parameters.{found[0]} (the strategy's default)", *found[1:])
 
 
 def check_same_case(out: Path, c: SweepCase) -> None:
@@ -305,13 +329,24 @@ def run_case_file(case_json: str, out_dir: str, source: str | None) -> dict:
         return {"case": case.name, "status": "ok", "message": ""}
     except Exception as exc:  # noqa: BLE001 - a sweep records every failure and goes on
         record = {"case": case.name, "status": "failed", "message": f"{type(exc).__name__}: {exc}",
-                  "case_json": case.model_dump_json(), "no_space": isinstance(exc, NoSpaceError)}
+                  "case_json": case.model_dump_json(), "no_space": isinstance(exc, NoSpaceError),
+                  **_strategy_record_of(case)}
         try:
             with atomic_path(failed) as tmp:
                 Path(tmp).write_text(json.dumps(record, indent=1))
         except OSError as write_exc:  # the disk that refused the results may refuse this too
             record["message"] += f" (and its {failed.name} could not be written: {write_exc.strerror or write_exc})"
         return record
+
+
+def _strategy_record_of(case: Any) -> dict:
+    from fowtsim.cases.turbine_setup import strategy_meta
+
+    control = getattr(case, "control", None)
+    try:
+        return strategy_meta(control) if control is not None else {}
+    except ValueError:  # the case's own parameters refused: nothing resolved to record
+        return {}
 
 
 def write_summary(cases: list[SweepCase], out: Path) -> Path:

@@ -4,6 +4,7 @@ case, and the controller's steady schedule."""
 from __future__ import annotations
 
 import importlib
+import json
 from pathlib import Path
 
 from fowtsim.cases.control_study import control_schedule
@@ -11,7 +12,7 @@ from fowtsim.aero.dynamic_inflow import DynamicInflow
 from fowtsim.aero.unsteady_airfoil import UnsteadyAirfoil
 from fowtsim.cases.schema import Control, Rotor as RotorOptions, Wind, strategy_overrides
 from fowtsim.control.schedule import ControlError
-from fowtsim.control.strategies import PaperController, strategy
+from fowtsim.control.strategies import PaperController, parameters_record, strategy
 from fowtsim.io.errors import InputFileError, require_file
 from fowtsim.io.openfast import check_discon
 from fowtsim.io.turbines import umaine_semi_dir
@@ -46,6 +47,14 @@ def strategy_parameters(c: Control):
     if c.strategy in ("rosco", "python"):
         return None
     return strategy(c.strategy, **strategy_overrides(c.strategy, c.parameters))
+
+
+def strategy_meta(c: Control) -> dict:
+    """``{"strategy_json": ...}``, the resolved parameters of a case's paper-family strategy
+    as its results record them (a default changed since the run shows against them;
+    :func:`fowtsim.cases.sweep.check_same_case`), or {} for rosco/python."""
+    params = strategy_parameters(c)
+    return {} if params is None else {"strategy_json": json.dumps(parameters_record(params), sort_keys=True)}
 
 
 def turbine_schedule(turbine, c: Control, rotor: RotorOptions, threads: int = 1, source: Path | None = None):

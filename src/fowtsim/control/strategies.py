@@ -7,7 +7,8 @@ directly through :meth:`PaperController.packed`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import asdict, dataclass, replace
+from dataclasses import fields as dataclass_fields
 
 import numpy as np
 
@@ -104,6 +105,22 @@ class StrategyParameters:
 
 FEEDBACK_FORMS = ("schedule", "linearised")
 
+# What a run of a named strategy resolved to before results recorded it (until
+# 2026-12-25): the field defaults and the named strategies as they were then, so that a
+# default changed since is told from what those runs did. A field added later takes its
+# own default here (it must reproduce what the code did without it).
+_UNRECORDED_FIELD_DEFAULTS = {
+    "pitch_omega": 0.04, "pitch_zeta": 1.0, "torque_omega": 0.08, "torque_zeta": 1.0, "relative_wind": True,
+    "k_beta": "none", "constant_k_beta": 0.061784655520599266, "k_tau": False, "wind_filter": 0.5,
+    "hub_velocity_filter": 1.0, "hub_velocity_washout": 0.0, "max_pitch_rate": None, "feedback_form": "schedule",
+    "gain_fit_low": 2.0, "gain_fit_high": 6.0, "pitch_kp_min": None,
+}
+_UNRECORDED_STRATEGIES = {
+    "baseline": {}, "const_kbeta": {"k_beta": "constant"},
+    "modified": {"k_beta": "scheduled", "k_tau": True, "feedback_form": "linearised"},
+    "conventional": {"pitch_omega": 0.3, "relative_wind": False}, "detuned": {"pitch_omega": 0.2, "relative_wind": False},
+}
+
 STRATEGIES: dict[str, StrategyParameters] = {
     "baseline": StrategyParameters("baseline"),
     "const_kbeta": StrategyParameters("const_kbeta", k_beta="constant"),
@@ -121,6 +138,19 @@ def strategy(name: str, **overrides) -> StrategyParameters:
         return replace(STRATEGIES[name], **overrides)
     except TypeError as exc:
         raise ControlError(f"strategy {name}: {exc}") from None
+
+
+def parameters_record(params: StrategyParameters) -> dict:
+    """A strategy's resolved parameters as a run records them (``strategy_json``)."""
+    return asdict(params)
+
+
+def unrecorded_parameters(name: str, **overrides) -> dict:
+    """What :func:`parameters_record` would have given for a run of ``name`` with these
+    overrides (SI) before runs recorded it."""
+    fields_now = {f.name: f.default for f in dataclass_fields(StrategyParameters) if f.name != "name"}
+    return {**fields_now, **_UNRECORDED_FIELD_DEFAULTS, **_UNRECORDED_STRATEGIES.get(name, {}), **overrides,
+            "name": name}
 
 
 class PaperController(Controller):
