@@ -94,9 +94,10 @@ def controller_step(omega, wind, x_hub_dot, controller, out):
     state[S_XDOT] += a_x * (x_hub_dot - state[S_XDOT])
     xdot = state[S_XDOT]
     # the washout: the feedback sees the filtered hub velocity less its slow part
-    washout = param[P_XDOT_WASHOUT]
-    state[S_XDOT_SLOW] += (1.0 - math.exp(-dt * washout)) * (xdot - state[S_XDOT_SLOW])
-    x_feedback = xdot - state[S_XDOT_SLOW] if washout > 0.0 else xdot
+    x_feedback = xdot
+    if param[P_XDOT_WASHOUT] > 0.0:
+        state[S_XDOT_SLOW] += (1.0 - math.exp(-dt * param[P_XDOT_WASHOUT])) * (xdot - state[S_XDOT_SLOW])
+        x_feedback = xdot - state[S_XDOT_SLOW]
     # 2-3. operating point and schedule
     v_op = state[S_WIND] - param[P_RELATIVE] * xdot
     omega_ref = _lookup(v_op, grid, table, R_OMEGA)
